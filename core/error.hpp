@@ -1,0 +1,48 @@
+#pragma once
+// Errors that cross the framework's boundary.
+//
+// `input_error` is bad input from the user: a config field, a checkpoint, an FLL file or a
+// command-line flag. The command line prints its message alone and exits with status 2, so the
+// message must name what is wrong and where: `evolution.population_size: must be >= 2, got 0`.
+// Everything else (a bug, an I/O failure, a fitness function that throws) is a runtime error.
+
+#include <stdexcept>
+#include <string>
+
+namespace gnp {
+
+class input_error : public std::runtime_error {
+ public:
+  /// `where` is a field path (`stop.generations`), a file (`runs/a/config.json`) or both
+  /// (`runs/a/config.json: seed`); `what` says what is wrong, with the offending value.
+  input_error(const std::string& where, const std::string& what)
+      : std::runtime_error(where.empty() ? what : where + ": " + what),
+        m_where(where),
+        m_detail(what) {}
+
+  const std::string& where() const noexcept { return m_where; }
+  const std::string& detail() const noexcept { return m_detail; }
+
+  /// The same error with `prefix` put in front of its location, for errors raised deep inside a
+  /// nested structure and re-thrown by the owner that knows the outer path.
+  input_error nested(const std::string& prefix) const {
+    if (m_where.empty()) return input_error(prefix, m_detail);
+    const bool index = !m_where.empty() && m_where.front() == '[';
+    return input_error(prefix + (index ? "" : ".") + m_where, m_detail);
+  }
+
+ private:
+  std::string m_where;
+  std::string m_detail;
+};
+
+/// Joins a parent path and a key the way messages print them: `a.b`, `a[3]`.
+inline std::string join_path(const std::string& parent, const std::string& key) {
+  if (parent.empty()) return key;
+  return parent + "." + key;
+}
+inline std::string join_path(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+}  // namespace gnp

@@ -1,0 +1,27 @@
+#include "core/registry.hpp"
+
+namespace gnp {
+
+std::vector<const registry_base*>& registry_catalog() {
+  static std::vector<const registry_base*> catalog;
+  return catalog;
+}
+
+registry_base::registry_base(std::string kind) : m_kind(std::move(kind)) {
+  registry_catalog().push_back(this);
+}
+
+plugin_ref parse_plugin_ref(const nlohmann::json& spec, const std::string& path) {
+  if (spec.is_string()) return {spec.get<std::string>(), nullptr};
+  if (!spec.is_object())
+    throw input_error(path, "must be a plug-in id or {\"id\": ..., \"params\": {...}}, got " +
+                                std::string(spec.type_name()));
+  for (const auto& [key, value] : spec.items())
+    if (key != "id" && key != "params")
+      throw input_error(join_path(path, key), "unknown key; known keys: id, params");
+  if (!spec.contains("id")) throw input_error(join_path(path, "id"), "is required");
+  if (!spec.at("id").is_string()) throw input_error(join_path(path, "id"), "must be a string");
+  return {spec.at("id").get<std::string>(), spec.contains("params") ? spec.at("params") : nullptr};
+}
+
+}  // namespace gnp

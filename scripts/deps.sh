@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gnp needs, only those that are missing. Idempotent.
+# Usage: scripts/deps.sh build|test
+set -euo pipefail
+
+build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohmann-json3-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev)
+# fuzzylite is the test and benchmark oracle only; clang-format checks the sources.
+test_packages=(fuzzylite libfuzzylite-dev clang-format python3)
+
+wanted=("${build_packages[@]}")
+if [[ ${1:-build} == test ]]; then wanted+=("${test_packages[@]}"); fi
+
+missing=()
+for p in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]} == 0)); then exit 0; fi
+
+echo "installing: ${missing[*]}"
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

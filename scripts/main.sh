@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds gnp (Release) and runs the main job: the flagship experiment from the embedded default
+# config. Extra arguments go to `gnp run` (for example --threads 2 --out runs/mine).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh build
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_TESTS=OFF \
+  -DGNP_BUILD_BENCH=OFF >/dev/null
+cmake --build build/release --target gnp
+out=runs/flagship-$(date +%Y%m%d-%H%M%S)
+exec build/release/bin/gnp run --out "$out" "$@"

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds gnp three times and runs the test suite in each build:
+#   release  - the whole suite, warnings as errors, plus the clang-format check;
+#   asan     - the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer;
+#   tsan     - the tests that touch threads (their names contain Parallel, Threads or Cli)
+#              under ThreadSanitizer.
+# Fails if any build or any test fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh test
+
+jobs=$(nproc)
+configure() {  # dir, extra cmake args...
+  local dir=$1
+  shift
+  cmake -S . -B "$dir" -G Ninja -DGNP_WERROR=ON -DGNP_BUILD_TESTS=ON "$@" >/dev/null
+}
+
+echo "== format check"
+mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' 2>/dev/null || find . -name '*.[ch]pp' -not -path './build*')
+if ((${#sources[@]})); then clang-format --dry-run --Werror "${sources[@]}"; fi
+
+echo "== release build"
+configure build/release -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_BENCH=ON
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+echo "== address,undefined build"
+configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGNP_BUILD_BENCH=OFF \
+  -DGNP_SANITIZE=address,undefined
+cmake --build build/asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+  GNP_TEST_PROFILE=sanitize ctest --test-dir build/asan --output-on-failure -j "$jobs"
+
+echo "== thread build"
+configure build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGNP_BUILD_BENCH=OFF -DGNP_SANITIZE=thread
+cmake --build build/tsan -j "$jobs"
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
+  ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
+
+echo "== all test builds passed"
