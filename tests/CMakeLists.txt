@@ -13,7 +13,12 @@ foreach(dir ${test_folders})
   if(sources)
     set(exe gnp_${folder}_tests)
     add_executable(${exe} ${sources})
-    gnp_link_framework(${exe})
+    # A folder's tests link that folder and what it depends on; tests/cli links everything.
+    if(folder STREQUAL "cli" OR folder STREQUAL "integration")
+      gnp_link_framework(${exe})
+    else()
+      gnp_link_framework(${exe} ${folder})
+    endif()
     target_link_libraries(${exe} PRIVATE GTest::gtest_main GTest::gmock)
     target_compile_definitions(${exe} PRIVATE GNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               GNP_BINARY="$<TARGET_FILE:gnp>")
