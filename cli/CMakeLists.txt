@@ -1,5 +1,16 @@
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/command.cpp
+# The default experiment of `gnp run` is compiled in, so a fresh binary runs it with no files.
+set(GNP_DEFAULT_CONFIG configs/gnp-frl.json)
+if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG})
+  set(GNP_DEFAULT_CONFIG configs/rastrigin.json)
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG})
+file(READ ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG} GNP_DEFAULT_CONFIG_TEXT)
+configure_file(default_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp @ONLY)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(APPEND cli_sources ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
 gnp_add_folder_library(cli SOURCES ${cli_sources} DEPENDS core fuzzy rl sim control evo fitness
                        LINKS CLI11::CLI11)
 

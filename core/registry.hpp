@@ -70,6 +70,9 @@ class registry final : public registry_base {
     std::string doc;
     gnp::schema schema;
     factory make;
+    /// Optional: resolves plug-in references nested inside the (already schema-resolved)
+    /// parameters, so a resolved config names every nested default too.
+    std::function<nlohmann::json(nlohmann::json params, const std::string& path)> refine = {};
   };
 
   explicit registry(std::string kind) : registry_base(std::move(kind)) {}
@@ -98,7 +101,10 @@ class registry final : public registry_base {
   nlohmann::json resolve(const nlohmann::json& spec, const std::string& path) const {
     const plugin_ref ref = parse_plugin_ref(spec, path);
     const entry& e = at(ref.id, join_path(path, "id"));
-    return {{"id", ref.id}, {"params", e.schema.resolve(ref.params, join_path(path, "params"))}};
+    const std::string params_path = join_path(path, "params");
+    nlohmann::json params = e.schema.resolve(ref.params, params_path);
+    if (e.refine) params = e.refine(std::move(params), params_path);
+    return {{"id", ref.id}, {"params", std::move(params)}};
   }
 
   /// Builds the product a (possibly unresolved) plug-in reference names.

@@ -1,0 +1,136 @@
+// `gnp run` and `gnp resume`.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "cli/run_support.hpp"
+#include "core/checkpoint.hpp"
+#include "core/error.hpp"
+#include "core/experiment.hpp"
+#include "core/json_io.hpp"
+#include "core/signals.hpp"
+
+namespace gnp::cli {
+namespace {
+
+struct run_options {
+  std::string config;
+  std::string out;
+  int threads = 0;
+  std::optional<long long> seed;
+  std::optional<long long> generations;
+  std::optional<long long> max_evaluations;
+  std::string checkpoint_format;
+  bool quiet = false;
+};
+
+run_request make_request(const std::filesystem::path& dir, int threads, bool quiet) {
+  if (threads < 0) throw input_error("--threads", "must be >= 0, got " + std::to_string(threads));
+  run_request r;
+  r.settings.dir = dir;
+  r.settings.quiet = quiet;
+  r.threads = threads;
+  return r;
+}
+
+int run(const run_options& o) {
+  nlohmann::json raw = load_config(o.config);
+  const std::string where = o.config.empty() ? embedded_default_config_name() : o.config;
+  if (!raw.is_object()) throw input_error(where, "a config must be a JSON object");
+  // Flags override the file; they are checked like any other field of the config.
+  if (o.seed) raw["seed"] = *o.seed;
+  if (o.generations) raw["stop"]["generations"] = *o.generations;
+  if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
+  if (!o.checkpoint_format.empty()) raw["checkpoint"]["format"] = o.checkpoint_format;
+  const nlohmann::json resolved = resolve_config_from(raw, where);
+  auto exp = make_experiment(resolved);
+
+  const std::filesystem::path dir = o.out.empty() ? default_run_directory() : o.out;
+  const run_request request = make_request(dir, o.threads, o.quiet);
+  prepare_run_directory(dir);
+  write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
+  install_stop_handlers();
+  return exp->run(request);
+}
+
+struct resume_options {
+  std::string dir;
+  int threads = 0;
+  std::optional<long long> generations;
+  std::optional<long long> max_evaluations;
+  bool quiet = false;
+};
+
+int resume(const resume_options& o) {
+  const std::filesystem::path dir = o.dir;
+  const std::filesystem::path config_file = dir / "config.json";
+  if (!std::filesystem::exists(config_file))
+    throw input_error(dir.string(), "not a run directory (no config.json)");
+  nlohmann::json raw = read_json_file(config_file);
+  if (!raw.is_object()) throw input_error(config_file.string(), "a config must be a JSON object");
+  const bool changed = o.generations.has_value() || o.max_evaluations.has_value();
+  if (o.generations) raw["stop"]["generations"] = *o.generations;
+  if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
+  const nlohmann::json resolved = resolve_config_from(raw, config_file.string());
+  const std::string hash = config_identity_hash(resolved);
+  const run_request request = make_request(dir, o.threads, o.quiet);
+
+  auto candidates = list_checkpoints(dir / "checkpoints");
+  for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
+    const auto& file = it->second;
+    nlohmann::json doc;
+    auto exp = make_experiment(resolved);
+    try {
+      doc = read_checkpoint_document(file, hash);
+      if (changed) write_file_atomic(config_file, dump_pretty(resolved));
+      if (!o.quiet)
+        std::cerr << "gnp: resuming " << dir.string() << " from " << file.filename().string()
+                  << "\n";
+      install_stop_handlers();
+      return exp->resume(doc, request);
+    } catch (const corrupt_checkpoint& e) {
+      // Keep the unreadable file for inspection, out of the way of the names checkpoints use.
+      std::filesystem::path aside = file;
+      aside += ".corrupt";
+      std::filesystem::rename(file, aside);
+      std::cerr << "gnp: skipping " << file.string() << ": " << e.what() << " (kept as "
+                << aside.filename().string() << ")\n";
+    }
+  }
+  throw input_error((dir / "checkpoints").string(), "no valid checkpoint to resume from");
+}
+
+[[maybe_unused]] const bool registered = [] {
+  add_command({"run", "Run an evolution (the flagship experiment when no --config is given)", 10,
+               [](CLI::App& app) -> action {
+                 auto o = std::make_shared<run_options>();
+                 app.add_option("--config", o->config, "experiment config (JSON)");
+                 app.add_option("--out", o->out, "run directory (default runs/run-DATE-TIME)");
+                 app.add_option("--threads", o->threads, "evaluation threads (0: all cores)");
+                 app.add_option("--seed", o->seed, "override the config's seed");
+                 app.add_option("--generations", o->generations, "override stop.generations");
+                 app.add_option("--max-evaluations", o->max_evaluations,
+                                "override stop.max_evaluations");
+                 app.add_option("--checkpoint-format", o->checkpoint_format,
+                                "json or cbor (overrides checkpoint.format)");
+                 app.add_flag("--quiet,-q", o->quiet, "no progress line or messages");
+                 return [o] { return run(*o); };
+               }});
+  add_command({"resume", "Continue a run from its newest valid checkpoint", 11,
+               [](CLI::App& app) -> action {
+                 auto o = std::make_shared<resume_options>();
+                 app.add_option("dir", o->dir, "run directory")->required();
+                 app.add_option("--threads", o->threads, "evaluation threads (0: all cores)");
+                 app.add_option("--generations", o->generations, "new total number of generations");
+                 app.add_option("--max-evaluations", o->max_evaluations, "new evaluation budget");
+                 app.add_flag("--quiet,-q", o->quiet, "no progress line or messages");
+                 return [o] { return resume(*o); };
+               }});
+  return true;
+}();
+
+}  // namespace
+}  // namespace gnp::cli

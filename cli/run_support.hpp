@@ -1,0 +1,30 @@
+#pragma once
+// Helpers shared by `gnp run`, `gnp resume` and `gnp config`: the embedded default config,
+// loading and resolving configs, and preparing run directories.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace gnp::cli {
+
+/// The default experiment compiled into the binary (the flagship config).
+const char* embedded_default_config() noexcept;
+/// Name of the file it was made from, for messages.
+const char* embedded_default_config_name() noexcept;
+
+/// Loads a config file, or the embedded default when `file` is empty; not yet resolved.
+nlohmann::json load_config(const std::string& file);
+
+/// Resolves a config, putting `where` (the file) in front of field errors.
+nlohmann::json resolve_config_from(const nlohmann::json& raw, const std::string& where);
+
+/// Creates a new run directory; refuses one that already holds a run.
+void prepare_run_directory(const std::filesystem::path& dir);
+
+/// "runs/run-20261212-071500"
+std::filesystem::path default_run_directory();
+
+}  // namespace gnp::cli

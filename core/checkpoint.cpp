@@ -1,0 +1,85 @@
+#include "core/checkpoint.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <regex>
+
+namespace gnp {
+
+std::string checkpoint_file_name(std::uint64_t generation, const std::string& format) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "gen-%06llu.", static_cast<unsigned long long>(generation));
+  return buf + format;
+}
+
+std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
+    const std::filesystem::path& dir) {
+  std::vector<std::pair<std::uint64_t, std::filesystem::path>> out;
+  if (!std::filesystem::is_directory(dir)) return out;
+  static const std::regex name(R"(gen-(\d{6,})\.(json|cbor))");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (entry.is_regular_file() && std::regex_match(file, m, name))
+      out.emplace_back(std::stoull(m[1].str()), entry.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
+                               const nlohmann::json& doc, const checkpoint_policy& policy) {
+  std::filesystem::create_directories(dir);
+  const auto file = dir / checkpoint_file_name(generation, policy.format);
+  if (policy.format == "cbor") {
+    const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(doc);
+    write_file_atomic(file, std::string(bytes.begin(), bytes.end()));
+  } else {
+    write_file_atomic(file, dump_pretty(doc));
+  }
+  // Retention runs only after the new file is safely in place, so the folder always holds a
+  // valid checkpoint.
+  const auto all = list_checkpoints(dir);
+  const std::size_t n = all.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [gen, path] = all[i];
+    const bool recent = i + static_cast<std::size_t>(std::max(policy.keep_last, 1)) >= n;
+    const bool milestone =
+        policy.keep_every > 0 && gen % static_cast<std::uint64_t>(policy.keep_every) == 0;
+    if (!recent && !milestone && gen <= generation) std::filesystem::remove(path);
+  }
+}
+
+nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
+                                        const std::string& expected_config_hash) {
+  nlohmann::json doc;
+  try {
+    doc = read_document(file);
+  } catch (const input_error& e) {
+    throw corrupt_checkpoint(e.detail());
+  }
+  if (!doc.is_object()) throw corrupt_checkpoint("not a JSON object");
+  const std::string where = file.string();
+  if (!doc.contains("format") || doc.at("format") != checkpoint_format_name)
+    throw input_error(
+        where + ": format",
+        std::string("expected \"") + checkpoint_format_name + "\", got " +
+            (doc.contains("format") ? doc.at("format").dump() : std::string("nothing")));
+  if (!doc.contains("version") || !doc.at("version").is_number_integer() ||
+      doc.at("version").get<int>() != checkpoint_format_version)
+    throw input_error(where + ": version",
+                      "this gnp reads checkpoint format version " +
+                          std::to_string(checkpoint_format_version) + ", got " +
+                          (doc.contains("version") ? doc.at("version").dump() : "nothing"));
+  if (!doc.contains("config_sha256") || !doc.at("config_sha256").is_string())
+    throw corrupt_checkpoint("config_sha256: missing");
+  if (doc.at("config_sha256").get<std::string>() != expected_config_hash)
+    throw input_error(where + ": config_sha256",
+                      "the checkpoint was written with a different config (" +
+                          doc.at("config_sha256").get<std::string>().substr(0, 12) +
+                          "...) than the run's config.json (" + expected_config_hash.substr(0, 12) +
+                          "...)");
+  return doc;
+}
+
+}  // namespace gnp

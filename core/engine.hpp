@@ -1,0 +1,185 @@
+#pragma once
+// The generation loop of one population.
+//
+// A generation runs the configured pipeline of stages in order. After the `checkpoint` stage the
+// engine checks the stop criteria (generations, evaluation budget, target fitness, wall time)
+// and stop requests from SIGINT/SIGTERM; a resumed run re-enters the pipeline right after the
+// checkpoint stage, so the resumed and the uninterrupted runs execute the same stages on the
+// same state and produce the same bytes.
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/checkpoint.hpp"
+#include "core/progress.hpp"
+#include "core/signals.hpp"
+#include "core/stage.hpp"
+
+namespace gnp {
+
+/// Why a run stopped.
+struct stop_reason {
+  std::string what;
+  int signal = 0;  ///< nonzero when a signal asked to stop
+};
+
+template <Genome G>
+class engine {
+ public:
+  struct parts {
+    std::unique_ptr<typename G::space_type> space;
+    std::unique_ptr<problem<G>> prob;
+    std::vector<std::unique_ptr<stage<G>>> stages;
+    std::vector<std::string> stage_ids;
+    std::size_t checkpoint_index = 0;
+  };
+
+  engine(const nlohmann::json& resolved, std::string config_hash, parts p) : m_parts(std::move(p)) {
+    m_state.seed = resolved.at("seed").get<std::uint64_t>();
+    m_state.space = m_parts.space.get();
+    m_state.prob = m_parts.prob.get();
+    m_state.problem_id = resolved.at("problem").at("id").get<std::string>();
+    m_state.population_size = resolved.at("population_size").get<std::size_t>();
+    m_state.config = resolved;
+    m_state.config_hash = std::move(config_hash);
+  }
+
+  engine_state<G>& state() noexcept { return m_state; }
+  const engine_state<G>& state() const noexcept { return m_state; }
+
+  /// A new run: prepares the problem, draws the initial population and runs until a stop.
+  stop_reason run(const run_settings& settings, parallel_executor& executor) {
+    begin(settings, executor);
+    m_state.problem_state = m_parts.prob->prepare(m_state.seed);
+    m_state.pop.clear();
+    for (std::size_t i = 0; i < m_state.population_size; ++i) {
+      rng r = rng::stream(m_state.seed, {0, i, tag("init")});
+      individual<G> ind;
+      ind.genome = m_state.space->random(r);
+      ind.id = m_state.next_id++;
+      m_state.pop.push_back(std::move(ind));
+    }
+    if (!settings.dir.empty()) {
+      write_file_atomic(settings.dir / "stats.csv", stats_csv_header());
+      write_file_atomic(settings.dir / "timing.csv", timing_header());
+    }
+    return loop(0);
+  }
+
+  /// Continues from a checkpoint document (hash already checked).
+  stop_reason resume(const nlohmann::json& doc, const run_settings& settings,
+                     parallel_executor& executor) {
+    begin(settings, executor);
+    const std::size_t start = restore_checkpoint(doc, m_state);
+    m_parts.prob->restore(m_state.problem_state);
+    if (!settings.dir.empty()) {
+      // The history in the checkpoint is the truth: rows of generations after it (from a run
+      // that went further before its newer checkpoints were lost) are dropped.
+      std::string csv = stats_csv_header();
+      for (const auto& h : m_state.history)
+        csv += stats_csv_row(h);
+      write_file_atomic(settings.dir / "stats.csv", csv);
+      if (!std::filesystem::exists(settings.dir / "timing.csv"))
+        write_file_atomic(settings.dir / "timing.csv", timing_header());
+    }
+    if (auto done = should_stop(false)) return *done;
+    return loop(start);
+  }
+
+ private:
+  void begin(const run_settings& settings, parallel_executor& executor) {
+    m_settings = settings;
+    m_state.settings = &m_settings;
+    m_state.executor = &executor;
+    m_state.started = std::chrono::steady_clock::now();
+    const nlohmann::json& stop = stop_config();
+    m_progress.emplace("generation", stop.at("generations").get<std::uint64_t>(), settings.quiet);
+  }
+
+  const nlohmann::json& stop_config() const { return m_state.config.at("stop"); }
+
+  std::string timing_header() const {
+    std::string h = "generation";
+    for (const auto& id : m_parts.stage_ids)
+      h += "," + id + "_s";
+    return h + ",total_s\n";
+  }
+
+  void write_timing_row() {
+    if (m_settings.dir.empty()) return;
+    std::ofstream out(m_settings.dir / "timing.csv", std::ios::app);
+    out << m_state.generation;
+    double total = 0;
+    for (const auto& id : m_parts.stage_ids) {
+      const auto it = m_state.stage_seconds.find(id);
+      const double t = it == m_state.stage_seconds.end() ? 0.0 : it->second;
+      total += t;
+      out << "," << t;
+    }
+    out << "," << total << "\n";
+  }
+
+  std::optional<stop_reason> should_stop(bool check_signal) const {
+    const nlohmann::json& stop = stop_config();
+    if (check_signal && stop_signal() != 0)
+      return stop_reason{"signal " + std::to_string(stop_signal()), stop_signal()};
+    if (m_state.generation + 1 >= stop.at("generations").get<std::uint64_t>())
+      return stop_reason{"generation limit"};
+    const auto budget = stop.at("max_evaluations").get<std::uint64_t>();
+    if (budget > 0 && m_state.evaluations >= budget) return stop_reason{"evaluation budget"};
+    if (!stop.at("target_fitness").is_null() && m_state.best &&
+        m_state.best->fitness >= stop.at("target_fitness").get<double>())
+      return stop_reason{"target fitness"};
+    const double max_seconds = stop.at("max_seconds").get<double>();
+    if (max_seconds > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_state.started).count() >=
+            max_seconds)
+      return stop_reason{"wall time"};
+    return std::nullopt;
+  }
+
+  void report_progress() {
+    if (!m_progress || m_state.history.empty()) return;
+    const auto& h = m_state.history.back();
+    char fields[160];
+    std::snprintf(fields, sizeof fields, "best %.6g  mean %.6g", h.best, h.mean);
+    m_progress->update(m_state.generation + 1, fields, m_state.evaluations, true);
+  }
+
+  stop_reason loop(std::size_t start) {
+    std::size_t i = start;
+    for (;;) {
+      for (; i < m_parts.stages.size(); ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        m_parts.stages[i]->run(m_state);
+        m_state.stage_seconds[m_parts.stage_ids[i]] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (i == m_parts.checkpoint_index) {
+          report_progress();
+          if (auto reason = should_stop(true)) {
+            write_timing_row();
+            if (m_progress) m_progress->finish();
+            return *reason;
+          }
+        }
+      }
+      write_timing_row();
+      m_state.stage_seconds.clear();
+      ++m_state.generation;
+      i = 0;
+    }
+  }
+
+  parts m_parts;
+  engine_state<G> m_state;
+  run_settings m_settings;
+  std::optional<progress_line> m_progress;
+};
+
+}  // namespace gnp

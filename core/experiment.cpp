@@ -1,0 +1,165 @@
+#include "core/experiment.hpp"
+
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/schema.hpp"
+#include "core/sha256.hpp"
+
+namespace gnp {
+
+std::map<std::string, const experiment_kind*>& experiment_kinds() {
+  static std::map<std::string, const experiment_kind*> kinds;
+  return kinds;
+}
+
+void add_experiment_kind(const std::string& genome_id, const experiment_kind* kind) {
+  if (!experiment_kinds().emplace(genome_id, kind).second)
+    throw std::logic_error("genome kind '" + genome_id + "' registered twice");
+}
+
+namespace {
+
+const schema& top_schema() {
+  static const schema s = [] {
+    schema t;
+    t.string("description", "", {}, "free text describing the experiment");
+    t.integer("seed", 1, 0, std::nullopt, "the run seed; every random stream derives from it");
+    t.integer("population_size", 100, 2, 1000000, "individuals per generation");
+    t.any("genome", nullptr, "genome kind and space: {id, params}");
+    t.any("problem", nullptr, "what is evaluated: {id, params} (see gnp list)");
+    t.any("pipeline", nullptr, "stages of one generation: [{id, params}, ...]");
+    t.any("stop", nullptr, "stop criteria (not part of the experiment's identity)");
+    t.any("checkpoint", nullptr, "checkpoint retention and encoding");
+    t.any("islands", nullptr, "island model settings (optional)");
+    return t;
+  }();
+  return s;
+}
+
+const schema& stop_schema() {
+  static const schema s = [] {
+    schema t;
+    t.integer("generations", 100, 1, std::nullopt, "number of generations to run");
+    t.integer("max_evaluations", 0, 0, std::nullopt,
+              "stop once this many evaluations are done; 0: no budget");
+    t.add({"target_fitness",
+           param_type::number,
+           nullptr,
+           {},
+           {},
+           {},
+           "stop once the best fitness reaches this; null: none",
+           false,
+           true});
+    t.number("max_seconds", 0, 0, std::nullopt, "stop after this wall time; 0: no limit");
+    return t;
+  }();
+  return s;
+}
+
+const schema& checkpoint_schema() {
+  static const schema s = [] {
+    schema t;
+    t.integer("keep_last", 3, 1, std::nullopt, "newest checkpoints kept");
+    t.integer("keep_every", 10, 0, std::nullopt,
+              "also keep every generation divisible by this; 0: none");
+    t.string("format", "json", {"json", "cbor"}, "checkpoint encoding");
+    return t;
+  }();
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json resolve_common_fields(const nlohmann::json& config) {
+  nlohmann::json out = top_schema().resolve(config, "");
+  out["stop"] = stop_schema().resolve(out.at("stop"), "stop");
+  out["checkpoint"] = checkpoint_schema().resolve(out.at("checkpoint"), "checkpoint");
+  if (out.at("genome").is_null()) throw input_error("genome", "is required");
+  if (out.at("problem").is_null()) throw input_error("problem", "is required");
+  if (out.at("islands").is_null()) out.erase("islands");
+  return out;
+}
+
+nlohmann::json resolve_config(const nlohmann::json& config) {
+  if (!config.is_object()) throw input_error("", "a config must be a JSON object");
+  if (!config.contains("genome")) throw input_error("genome", "is required");
+  const plugin_ref genome = parse_plugin_ref(config.at("genome"), "genome");
+  const auto it = experiment_kinds().find(genome.id);
+  if (it == experiment_kinds().end()) {
+    std::string known;
+    for (const auto& [id, k] : experiment_kinds())
+      known += (known.empty() ? "" : ", ") + id;
+    throw input_error("genome.id", "unknown genome kind '" + genome.id + "'; known: " + known);
+  }
+  return it->second->resolve(config);
+}
+
+std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved) {
+  const std::string id = resolved.at("genome").at("id").get<std::string>();
+  return experiment_kinds().at(id)->create(resolved);
+}
+
+std::string config_identity_hash(const nlohmann::json& resolved) {
+  nlohmann::json identity = resolved;
+  identity.erase("stop");
+  return sha256_hex(identity.dump());
+}
+
+namespace {
+
+void emit(std::ostringstream& os, const nlohmann::json& v, const std::string& pointer, int indent,
+          const std::map<std::string, std::string>& docs) {
+  const std::string pad(static_cast<std::size_t>(indent), ' ');
+  if (v.is_object() && !v.empty()) {
+    os << "{\n";
+    std::size_t i = 0;
+    for (const auto& [key, value] : v.items()) {
+      const std::string child = pointer + "/" + key;
+      const auto doc = docs.find(child);
+      if (doc != docs.end() && !doc->second.empty()) os << pad << "  // " << doc->second << "\n";
+      os << pad << "  " << nlohmann::json(key).dump() << ": ";
+      emit(os, value, child, indent + 2, docs);
+      os << (++i < v.size() ? ",\n" : "\n");
+    }
+    os << pad << "}";
+  } else if (v.is_array() && !v.empty()) {
+    os << "[\n";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      os << pad << "  ";
+      emit(os, v[i], pointer + "/" + std::to_string(i), indent + 2, docs);
+      os << (i + 1 < v.size() ? ",\n" : "\n");
+    }
+    os << pad << "]";
+  } else {
+    os << v.dump();
+  }
+}
+
+void add_schema_docs(const schema& s, const std::string& prefix,
+                     std::map<std::string, std::string>& docs) {
+  for (const auto& p : s.params())
+    docs[prefix + "/" + p.name] = p.doc;
+}
+
+}  // namespace
+
+std::string annotate_config(const nlohmann::json& resolved) {
+  std::map<std::string, std::string> docs;
+  add_schema_docs(top_schema(), "", docs);
+  add_schema_docs(stop_schema(), "/stop", docs);
+  add_schema_docs(checkpoint_schema(), "/checkpoint", docs);
+  const auto it = experiment_kinds().find(resolved.at("genome").at("id").get<std::string>());
+  if (it != experiment_kinds().end())
+    for (auto& [k, v] : it->second->field_docs(resolved))
+      docs[k] = v;
+  std::ostringstream os;
+  os << "// gnp experiment config. Comments are allowed; every field is listed with its\n"
+     << "// default. Plug-in parameters: `gnp list` shows each plug-in's schema.\n";
+  emit(os, resolved, "", 0, docs);
+  os << "\n";
+  return os.str();
+}
+
+}  // namespace gnp

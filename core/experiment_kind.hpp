@@ -1,0 +1,149 @@
+#pragma once
+// The experiment kind of one genome type: resolves its configs and builds its engine.
+// A genome kind registers one of these (and the standard stages) from its registration unit:
+//
+//   add_experiment_kind("real_vector", new basic_experiment_kind<real_vector>(pipeline_json));
+
+#include <iostream>
+#include <memory>
+
+#include "core/engine.hpp"
+#include "core/experiment.hpp"
+#include "core/operators.hpp"
+
+namespace gnp {
+
+template <Genome G>
+class basic_experiment_kind final : public experiment_kind {
+ public:
+  explicit basic_experiment_kind(nlohmann::json default_pipeline)
+      : m_default_pipeline(std::move(default_pipeline)) {}
+
+  nlohmann::json default_pipeline() const override { return m_default_pipeline; }
+
+  nlohmann::json resolve(const nlohmann::json& config) const override {
+    nlohmann::json out = resolve_common_fields(config);
+    const plugin_ref genome = parse_plugin_ref(out.at("genome"), "genome");
+    out["genome"] = {
+        {"id", genome.id},
+        {"params", G::space_type::param_schema().resolve(genome.params, "genome.params")}};
+    // Building the space checks relations between its parameters (lower < upper, ...).
+    const auto space = make_space(out.at("genome").at("params"));
+    out["problem"] = problem_registry<G>().resolve(out.at("problem"), "problem");
+    nlohmann::json pipeline = out.at("pipeline").is_null() ? m_default_pipeline : out["pipeline"];
+    if (!pipeline.is_array() || pipeline.empty())
+      throw input_error("pipeline", "must be a non-empty array of stages");
+    std::size_t checkpoints = 0;
+    for (std::size_t i = 0; i < pipeline.size(); ++i) {
+      pipeline[i] = stage_registry<G>().resolve(pipeline[i], join_path("pipeline", i));
+      if (pipeline[i].at("id") == "checkpoint") ++checkpoints;
+    }
+    if (checkpoints != 1)
+      throw input_error("pipeline", "must hold exactly one 'checkpoint' stage, holds " +
+                                        std::to_string(checkpoints));
+    out["pipeline"] = pipeline;
+    // Build once so relations checked by factories (make-up sums, operator ranges) fail here.
+    build_parts(out);
+    return out;
+  }
+
+  std::unique_ptr<experiment> create(const nlohmann::json& resolved) const override {
+    return std::make_unique<runner>(resolved, config_identity_hash(resolved),
+                                    build_parts(resolved));
+  }
+
+  std::map<std::string, std::string> field_docs(const nlohmann::json& resolved) const override {
+    std::map<std::string, std::string> docs;
+    for (const auto& p : G::space_type::param_schema().params())
+      docs["/genome/params/" + p.name] = p.doc;
+    add_plugin_docs(problem_registry<G>(), resolved.at("problem"), "/problem", docs);
+    const auto& pipeline = resolved.at("pipeline");
+    for (std::size_t i = 0; i < pipeline.size(); ++i) {
+      const std::string prefix = "/pipeline/" + std::to_string(i);
+      add_plugin_docs(stage_registry<G>(), pipeline[i], prefix, docs);
+      const auto& params = pipeline[i].at("params");
+      if (params.contains("crossover") && !params.at("crossover").is_null())
+        add_plugin_docs(crossover_registry<G>(), params.at("crossover"),
+                        prefix + "/params/crossover", docs);
+      for (const char* key : {"mutation", "move"})
+        if (params.contains(key) && !params.at(key).is_null())
+          add_plugin_docs(mutation_registry<G>(), params.at(key), prefix + "/params/" + key, docs);
+    }
+    return docs;
+  }
+
+ private:
+  using parts = typename engine<G>::parts;
+
+  template <class Registry>
+  static void add_plugin_docs(const Registry& reg, const nlohmann::json& ref,
+                              const std::string& prefix, std::map<std::string, std::string>& docs) {
+    const auto* e = reg.find(ref.at("id").template get<std::string>());
+    if (e == nullptr) return;
+    docs[prefix + "/id"] = e->doc;
+    for (const auto& p : e->schema.params())
+      docs[prefix + "/params/" + p.name] = p.doc;
+  }
+
+  static std::unique_ptr<typename G::space_type> make_space(const nlohmann::json& params) {
+    try {
+      return std::make_unique<typename G::space_type>(params);
+    } catch (const input_error& e) {
+      throw e.nested("genome.params");
+    }
+  }
+
+  static parts build_parts(const nlohmann::json& resolved) {
+    parts p;
+    p.space = make_space(resolved.at("genome").at("params"));
+    p.prob = problem_registry<G>().create(resolved.at("problem"), "problem", *p.space);
+    const auto& pipeline = resolved.at("pipeline");
+    const auto n = resolved.at("population_size").get<std::size_t>();
+    for (std::size_t i = 0; i < pipeline.size(); ++i) {
+      const stage_setup<G> setup{*p.space, n, i};
+      p.stages.push_back(stage_registry<G>().create(pipeline[i], join_path("pipeline", i), setup));
+      p.stage_ids.push_back(pipeline[i].at("id").get<std::string>());
+      if (p.stage_ids.back() == "checkpoint") p.checkpoint_index = i;
+    }
+    return p;
+  }
+
+  class runner final : public experiment {
+   public:
+    runner(const nlohmann::json& resolved, std::string hash, parts p)
+        : m_engine(resolved, std::move(hash), std::move(p)) {}
+
+    int run(const run_request& request) override {
+      parallel_executor executor(request.threads);
+      return finish(m_engine.run(request.settings, executor), request);
+    }
+
+    int resume(const nlohmann::json& checkpoint, const run_request& request) override {
+      parallel_executor executor(request.threads);
+      return finish(m_engine.resume(checkpoint, request.settings, executor), request);
+    }
+
+   private:
+    int finish(const stop_reason& why, const run_request& request) {
+      const auto& s = m_engine.state();
+      if (why.signal != 0) {
+        std::cerr << "gnp: stopped by " << why.what << " after generation " << s.generation
+                  << "; checkpoint written. Resume with: " << request.settings.command << " resume "
+                  << request.settings.dir.string() << "\n";
+        return 128 + why.signal;
+      }
+      if (!request.settings.quiet) {
+        std::cerr << "gnp: finished (" << why.what << ") at generation " << s.generation << ", "
+                  << s.evaluations << " evaluations, best fitness "
+                  << (s.best ? format_double(s.best->fitness) : std::string("n/a")) << "\n";
+      }
+      return 0;
+    }
+
+    engine<G> m_engine;
+  };
+
+  nlohmann::json m_default_pipeline;
+};
+
+}  // namespace gnp

@@ -1,0 +1,62 @@
+#include "core/genomes/real_vector.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace gnp {
+
+std::uint64_t genome_hash(const real_vector& g) noexcept {
+  std::uint64_t h = fnv1a(nullptr, 0);
+  for (double v : g.values) {
+    if (v == 0.0) v = 0.0;  // -0.0 and 0.0 are the same gene
+    h = fnv1a(&v, sizeof v, h);
+  }
+  return h;
+}
+
+void to_json(nlohmann::json& j, const real_vector& g) {
+  j = {{"values", g.values}};
+}
+
+void from_json(const nlohmann::json& j, real_vector& g) {
+  if (!j.is_object() || !j.contains("values") || !j.at("values").is_array())
+    throw input_error("values", "a real_vector genome needs an array 'values'");
+  g.values.clear();
+  for (std::size_t i = 0; i < j.at("values").size(); ++i) {
+    const auto& v = j.at("values")[i];
+    if (!v.is_number()) throw input_error(join_path("values", i), "must be a number");
+    g.values.push_back(v.get<double>());
+  }
+}
+
+const schema& real_vector_space::param_schema() {
+  static const schema s = [] {
+    schema t;
+    t.integer("dimension", 10, 1, 100000, "number of coordinates");
+    t.number("lower", -5.12, std::nullopt, std::nullopt, "lower bound of every coordinate");
+    t.number("upper", 5.12, std::nullopt, std::nullopt, "upper bound of every coordinate");
+    return t;
+  }();
+  return s;
+}
+
+real_vector_space::real_vector_space(const nlohmann::json& params)
+    : real_vector_space(params.at("dimension").get<std::size_t>(), params.at("lower").get<double>(),
+                        params.at("upper").get<double>()) {}
+
+real_vector_space::real_vector_space(std::size_t dimension, double lower, double upper)
+    : m_dimension(dimension), m_lower(lower), m_upper(upper) {
+  if (!(lower < upper))
+    throw input_error("upper", "must be greater than lower (" + std::to_string(lower) + ")");
+}
+
+real_vector real_vector_space::random(rng& r) const {
+  real_vector g;
+  g.values.resize(m_dimension);
+  for (auto& v : g.values)
+    v = r.uniform(m_lower, m_upper);
+  return g;
+}
+
+}  // namespace gnp

@@ -1,0 +1,102 @@
+#include "core/json_io.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace gnp {
+
+std::string read_text_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw input_error(file.string(), "cannot open file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& file) {
+  const std::string text = read_text_file(file);
+  try {
+    return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw input_error(file.string(), "not valid JSON: " + std::string(e.what()));
+  }
+}
+
+nlohmann::json read_document(const std::filesystem::path& file) {
+  if (file.extension() != ".cbor") return read_json_file(file);
+  const std::string bytes = read_text_file(file);
+  try {
+    return nlohmann::json::from_cbor(bytes);
+  } catch (const nlohmann::json::exception& e) {
+    throw input_error(file.string(), "not valid CBOR: " + std::string(e.what()));
+  }
+}
+
+namespace {
+
+[[noreturn]] void io_failure(const std::string& what, const std::filesystem::path& p) {
+  throw std::runtime_error(what + " " + p.string() + ": " + std::strerror(errno));
+}
+
+void fsync_path(const std::filesystem::path& p, int flags) {
+  const int fd = ::open(p.c_str(), flags);
+  if (fd < 0) io_failure("cannot open", p);
+  if (::fsync(fd) != 0) {
+    ::close(fd);
+    io_failure("cannot fsync", p);
+  }
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
+  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
+  const std::filesystem::path tmp = dir / ("." + file.filename().string() + ".tmp");
+  {
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) io_failure("cannot create", tmp);
+    std::size_t done = 0;
+    while (done < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        ::close(fd);
+        io_failure("cannot write", tmp);
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0) {
+      ::close(fd);
+      io_failure("cannot fsync", tmp);
+    }
+    ::close(fd);
+  }
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) io_failure("cannot rename to", file);
+  fsync_path(dir, O_RDONLY | O_DIRECTORY);
+}
+
+std::string dump_pretty(const nlohmann::json& j) {
+  return j.dump(2) + "\n";
+}
+
+std::string format_double(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  std::array<char, 64> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  return std::string(buf.data(), res.ptr);
+}
+
+}  // namespace gnp

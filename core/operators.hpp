@@ -1,0 +1,53 @@
+#pragma once
+// Variation operators of one genome type, registered by string id per genome type.
+//
+// Operators draw only from the generator they are handed; the engine derives it from
+// (seed, generation, offspring index), so the offspring do not depend on thread scheduling.
+
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "core/genome.hpp"
+#include "core/registry.hpp"
+#include "core/rng.hpp"
+
+namespace gnp {
+
+template <Genome G>
+class crossover {
+ public:
+  virtual ~crossover() = default;
+  /// Two children of parents `a` and `b`.
+  virtual std::pair<G, G> apply(const G& a, const G& b, rng& r) const = 0;
+};
+
+template <Genome G>
+class mutation {
+ public:
+  virtual ~mutation() = default;
+  /// Changes `g` in place; may leave it unchanged (per-gene rates).
+  virtual void apply(G& g, rng& r) const = 0;
+};
+
+template <Genome G>
+using crossover_registry_type =
+    registry<std::unique_ptr<crossover<G>>, const typename G::space_type&>;
+template <Genome G>
+using mutation_registry_type =
+    registry<std::unique_ptr<mutation<G>>, const typename G::space_type&>;
+
+template <Genome G>
+crossover_registry_type<G>& crossover_registry() {
+  static crossover_registry_type<G> r(std::string("crossover (") + G::kind_name + ")");
+  return r;
+}
+
+/// Mutations, and the single-gene neighbour moves hill-climbing uses, share this registry.
+template <Genome G>
+mutation_registry_type<G>& mutation_registry() {
+  static mutation_registry_type<G> r(std::string("mutation (") + G::kind_name + ")");
+  return r;
+}
+
+}  // namespace gnp

@@ -1,0 +1,95 @@
+#pragma once
+// Stages: a generation is a pipeline of named stages, configured in JSON, for example
+//   evaluate -> hill_climb -> log -> checkpoint -> select -> vary.
+// A stage is a plug-in registered per genome type by string id (`stage_registry<G>()`) and
+// works on the engine state. The pipeline must hold exactly one `checkpoint` stage: a resumed
+// run continues with the stage after it, so everything a later stage needs from earlier ones
+// must be in the checkpoint (the evaluated population, the best so far, the history).
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/individual.hpp"
+#include "core/parallel.hpp"
+#include "core/population.hpp"
+#include "core/problem.hpp"
+#include "core/registry.hpp"
+#include "core/statistics.hpp"
+
+namespace gnp {
+
+/// Settings of one invocation of the engine that are not part of the experiment's identity.
+struct run_settings {
+  std::filesystem::path dir;  ///< the run directory
+  bool quiet = false;         ///< no progress line
+  std::string command = "gnp";
+};
+
+template <Genome G>
+struct engine_state {
+  // Fixed for the whole run.
+  std::uint64_t seed = 0;
+  const typename G::space_type* space = nullptr;
+  const problem<G>* prob = nullptr;
+  std::string problem_id;
+  std::size_t population_size = 0;
+  nlohmann::json config;    ///< the resolved config
+  std::string config_hash;  ///< SHA-256 of the config's identity (everything but `stop`)
+  const run_settings* settings = nullptr;
+  parallel_executor* executor = nullptr;
+  std::chrono::steady_clock::time_point started{};
+
+  // The evolving state; all of it is in the checkpoint.
+  std::uint64_t generation = 0;
+  std::uint64_t evaluations = 0;
+  std::uint64_t next_id = 0;
+  population<G> pop;
+  std::optional<individual<G>> best;
+  std::vector<generation_stats> history;
+  nlohmann::json problem_state;
+
+  // Scratch passed between the stages after the checkpoint (rebuilt on resume).
+  std::vector<std::size_t> parents;
+
+  // Timing of the current generation, seconds per stage id; never part of the results.
+  std::map<std::string, double> stage_seconds;
+
+  /// Remembers `ind` as the best so far if it is fitter (ties keep the earlier one).
+  void offer_best(const individual<G>& ind) {
+    if (!best || fitter(ind.fitness, best->fitness)) best = ind;
+  }
+};
+
+template <Genome G>
+class stage {
+ public:
+  virtual ~stage() = default;
+  virtual void run(engine_state<G>& state) = 0;
+};
+
+/// What a stage factory may consult.
+template <Genome G>
+struct stage_setup {
+  const typename G::space_type& space;
+  std::size_t population_size;
+  std::size_t index;  ///< the stage's position in the pipeline
+};
+
+template <Genome G>
+using stage_registry_type = registry<std::unique_ptr<stage<G>>, const stage_setup<G>&>;
+
+template <Genome G>
+stage_registry_type<G>& stage_registry() {
+  static stage_registry_type<G> r(std::string("stage (") + G::kind_name + ")");
+  return r;
+}
+
+}  // namespace gnp

@@ -1,0 +1,57 @@
+#pragma once
+// Per-generation statistics. `stats.csv` holds exactly these columns and nothing that depends on
+// timing, so two runs with the same config and seed give byte-identical files.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/population.hpp"
+
+namespace gnp {
+
+struct generation_stats {
+  std::uint64_t generation = 0;
+  std::uint64_t evaluations = 0;  ///< cumulative, hill-climbing included
+  double best = 0, mean = 0, median = 0, worst = 0, stddev = 0;
+  std::uint64_t unique_genomes = 0;
+  double best_so_far = 0;
+};
+
+/// Summary of the evaluated population (NaN fitness values are left out of the moments).
+template <Genome G>
+generation_stats summarize(const population<G>& pop, std::uint64_t generation,
+                           std::uint64_t evaluations, double best_so_far);
+
+std::string stats_csv_header();
+std::string stats_csv_row(const generation_stats& s);
+
+void to_json(nlohmann::json& j, const generation_stats& s);
+void from_json(const nlohmann::json& j, generation_stats& s);
+
+/// Moments of a sample in a fixed summation order (deterministic).
+generation_stats summarize_values(std::vector<double> values);
+
+template <Genome G>
+generation_stats summarize(const population<G>& pop, std::uint64_t generation,
+                           std::uint64_t evaluations, double best_so_far) {
+  std::vector<double> values;
+  std::vector<std::uint64_t> hashes;
+  values.reserve(pop.size());
+  for (const auto& ind : pop) {
+    values.push_back(ind.fitness);
+    hashes.push_back(genome_hash(ind.genome));
+  }
+  generation_stats s = summarize_values(std::move(values));
+  std::sort(hashes.begin(), hashes.end());
+  s.unique_genomes =
+      static_cast<std::uint64_t>(std::unique(hashes.begin(), hashes.end()) - hashes.begin());
+  s.generation = generation;
+  s.evaluations = evaluations;
+  s.best_so_far = best_so_far;
+  return s;
+}
+
+}  // namespace gnp

@@ -1,0 +1,174 @@
+#include "core/engine.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/checkpoint.hpp"
+#include "core/experiment.hpp"
+#include "core/genomes/real_vector.hpp"
+#include "core/json_io.hpp"
+#include "core/signals.hpp"
+
+namespace gnp {
+namespace {
+
+// A problem that fails on one genome, to check that failures name the individual.
+class failing_problem final : public problem<real_vector> {
+ public:
+  evaluation evaluate(real_vector& g, const eval_context& ctx) const override {
+    if (ctx.slot == 7) throw std::runtime_error("boom");
+    return {-g.values[0], {}};
+  }
+};
+
+[[maybe_unused]] const bool registered = [] {
+  problem_registry<real_vector>().add({"test-failing", "fails on slot 7", schema(),
+                                       [](const nlohmann::json&, const real_vector_space&)
+                                           -> std::unique_ptr<problem<real_vector>> {
+                                         return std::make_unique<failing_problem>();
+                                       }});
+  return true;
+}();
+
+nlohmann::json config(const std::string& problem, int generations) {
+  return {{"seed", 5},
+          {"population_size", 40},
+          {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 6}}}}},
+          {"problem", problem},
+          {"stop", {{"generations", generations}}},
+          {"checkpoint", {{"keep_last", 100}}}};
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("gnp_engine_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d / "checkpoints");
+  return d;
+}
+
+int run_in(const std::filesystem::path& dir, const nlohmann::json& raw, int threads) {
+  const auto resolved = resolve_config(raw);
+  write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  run_request req;
+  req.settings.dir = dir;
+  req.settings.quiet = true;
+  req.threads = threads;
+  return make_experiment(resolved)->run(req);
+}
+
+std::string without_timing(const std::filesystem::path& file) {
+  nlohmann::json j = read_document(file);
+  j.erase("timing");
+  return j.dump();
+}
+
+TEST(EngineParallel, ThreadCountDoesNotChangeAnyByte) {
+  const auto a = fresh_dir("t1"), b = fresh_dir("t2");
+  ASSERT_EQ(run_in(a, config("rastrigin", 8), 1), 0);
+  ASSERT_EQ(run_in(b, config("rastrigin", 8), 2), 0);
+  EXPECT_EQ(read_text_file(a / "stats.csv"), read_text_file(b / "stats.csv"));
+  const auto ca = list_checkpoints(a / "checkpoints"), cb = list_checkpoints(b / "checkpoints");
+  ASSERT_EQ(ca.size(), 8U);
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t i = 0; i < ca.size(); ++i)
+    EXPECT_EQ(without_timing(ca[i].second), without_timing(cb[i].second)) << ca[i].second;
+}
+
+TEST(EngineParallel, ResumeEqualsUninterruptedRun) {
+  const auto full = fresh_dir("full"), part = fresh_dir("part");
+  ASSERT_EQ(run_in(full, config("rastrigin", 12), 2), 0);
+  ASSERT_EQ(run_in(part, config("rastrigin", 5), 2), 0);
+  // Continue the short run to 12 generations, as `gnp resume --generations 12` does.
+  const auto resolved = resolve_config(config("rastrigin", 12));
+  const auto doc = read_checkpoint_document(list_checkpoints(part / "checkpoints").back().second,
+                                            config_identity_hash(resolved));
+  write_file_atomic(part / "config.json", dump_pretty(resolved));
+  run_request req;
+  req.settings.dir = part;
+  req.settings.quiet = true;
+  req.threads = 1;
+  ASSERT_EQ(make_experiment(resolved)->resume(doc, req), 0);
+  EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(part / "stats.csv"));
+  EXPECT_EQ(without_timing(full / "checkpoints" / "gen-000011.json"),
+            without_timing(part / "checkpoints" / "gen-000011.json"));
+}
+
+TEST(EngineParallel, FitnessFailureNamesTheIndividualAndWritesNothing) {
+  const auto d = fresh_dir("fail");
+  try {
+    run_in(d, config("test-failing", 3), 2);
+    FAIL() << "expected a failure";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "problem 'test-failing' failed on individual 7 (id 7) in generation 0: boom");
+  }
+  EXPECT_TRUE(list_checkpoints(d / "checkpoints").empty());
+}
+
+TEST(Engine, SphereReachesOneMillionthWithinTheBudget) {
+  const auto raw = read_json_file(std::filesystem::path(GNP_SOURCE_DIR) / "configs/sphere.json");
+  const auto d = fresh_dir("sphere");
+  ASSERT_EQ(run_in(d, raw, 2), 0);
+  const auto last = read_document(list_checkpoints(d / "checkpoints").back().second);
+  const double best_value = last.at("best").at("objectives").at(0).get<double>();
+  EXPECT_LT(best_value, 1e-6);
+  EXPECT_LE(last.at("evaluations").get<int>(), 50000);
+}
+
+TEST(Engine, StatsRowPerGenerationAndBestSoFarNeverDecreases) {
+  const auto d = fresh_dir("stats");
+  ASSERT_EQ(run_in(d, config("rastrigin", 6), 1), 0);
+  std::ifstream in(d / "stats.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line,
+            "generation,evaluations,best,mean,median,worst,stddev,unique_genomes,best_so_far");
+  double previous = -1e300;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const double best_so_far = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_GE(best_so_far, previous);
+    previous = best_so_far;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 6);
+}
+
+TEST(Engine, EvaluationBudgetStopsTheRun) {
+  auto raw = config("sphere", 1000);
+  raw["stop"]["max_evaluations"] = 200;
+  const auto d = fresh_dir("budget");
+  ASSERT_EQ(run_in(d, raw, 1), 0);
+  const auto last = read_document(list_checkpoints(d / "checkpoints").back().second);
+  // 40 initial evaluations, then 38 new ones a generation (2 elites keep their fitness).
+  EXPECT_GE(last.at("evaluations").get<int>(), 200);
+  EXPECT_LT(last.at("evaluations").get<int>(), 240);
+}
+
+TEST(Engine, RetentionKeepsLastAndEveryNth) {
+  auto raw = config("sphere", 25);
+  raw["checkpoint"] = {{"keep_last", 2}, {"keep_every", 10}};
+  const auto d = fresh_dir("retention");
+  ASSERT_EQ(run_in(d, raw, 1), 0);
+  std::vector<std::uint64_t> gens;
+  for (const auto& [g, p] : list_checkpoints(d / "checkpoints"))
+    gens.push_back(g);
+  EXPECT_EQ(gens, (std::vector<std::uint64_t>{0, 10, 20, 23, 24}));
+}
+
+TEST(Engine, CborCheckpointsReadBack) {
+  auto raw = config("sphere", 3);
+  raw["checkpoint"]["format"] = "cbor";
+  const auto d = fresh_dir("cbor");
+  ASSERT_EQ(run_in(d, raw, 1), 0);
+  const auto files = list_checkpoints(d / "checkpoints");
+  ASSERT_EQ(files.back().second.extension(), ".cbor");
+  const auto doc =
+      read_checkpoint_document(files.back().second, config_identity_hash(resolve_config(raw)));
+  EXPECT_EQ(doc.at("generation"), 2);
+}
+
+}  // namespace
+}  // namespace gnp
