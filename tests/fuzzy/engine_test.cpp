@@ -1,0 +1,139 @@
+#include "fuzzy/engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fuzzy/fll.hpp"
+#include "tests/fuzzy/oracle.hpp"
+
+namespace gnp::fuzzy {
+namespace {
+
+// Evaluates `rows` in order (no restart between rows, like fuzzylite) and compares every output
+// with the reference file's output columns.
+void expect_matches(engine& e, const std::vector<std::vector<double>>& rows, const test::fld& ref,
+                    const std::string& label) {
+  const fuzzy::system& s = e.definition();
+  ASSERT_EQ(ref.rows.size(), rows.size()) << label;
+  const std::size_t k = s.inputs.size();
+  int failures = 0;
+  for (std::size_t r = 0; r < rows.size() && failures < 10; ++r) {
+    ASSERT_EQ(ref.rows[r].size(), k + s.outputs.size()) << label << " row " << r;
+    for (std::size_t i = 0; i < k; ++i) {
+      EXPECT_NEAR(ref.rows[r][i], rows[r][i], 1e-8 * (1 + std::abs(rows[r][i])));
+      e.set_input(i, rows[r][i]);
+    }
+    e.process();
+    for (std::size_t o = 0; o < s.outputs.size(); ++o) {
+      const auto result =
+          test::close(e.output(o), ref.rows[r][k + o], s.outputs[o].maximum - s.outputs[o].minimum);
+      if (!result) {
+        ++failures;
+        ADD_FAILURE() << label << " row " << r << " output " << s.outputs[o].name << ": "
+                      << result.message();
+      }
+    }
+  }
+}
+
+TEST(EngineOracle, EverySystemMatchesFuzzyliteOnItsGrid) {
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("engine");
+  const auto systems = test::oracle_systems();
+  ASSERT_GE(systems.size(), 8u);
+  for (const auto& path : systems) {
+    SCOPED_TRACE(path.filename().string());
+    engine e(read_fll_file(path.string()));
+    const int n = test::grid_values(e.input_count());
+    const test::fld ref = test::fuzzylite_grid(path, n, dir);
+    ASSERT_EQ(ref.header.size(), e.input_count() + e.output_count());
+    for (std::size_t i = 0; i < e.input_count(); ++i)
+      EXPECT_EQ(ref.header[i], e.definition().inputs[i].name);
+    expect_matches(e, test::grid(e.definition(), n), ref, path.filename().string() + " grid");
+  }
+}
+
+TEST(EngineOracle, EverySystemMatchesFuzzyliteOnRandomRowsBeyondTheRanges) {
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("engine_rows");
+  for (const auto& path : test::oracle_systems()) {
+    SCOPED_TRACE(path.filename().string());
+    engine e(read_fll_file(path.string()));
+    const auto rows = test::random_inputs(e.definition(), 400, 20261212);
+    const test::fld ref = test::fuzzylite_rows(path, rows, dir);
+    expect_matches(e, rows, ref, path.filename().string() + " rows");
+  }
+}
+
+const char* const small_system = R"(Engine: small
+InputVariable: x
+  range: 0 10
+  lock-range: true
+  term: low Triangle 0 0 5
+  term: high Triangle 5 10 10
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  lock-previous: true
+  term: small Triangle 0 0.25 0.5
+  term: large Triangle 0.5 0.75 1
+RuleBlock:
+  conjunction: Minimum
+  implication: Minimum
+  rule: if x is low then y is small
+  rule: if x is high then y is large
+)";
+
+TEST(Engine, NamesInputsAndOutputs) {
+  engine e(parse_fll(small_system));
+  EXPECT_EQ(e.input_index("x"), 0u);
+  EXPECT_EQ(e.output_index("y"), 0u);
+  EXPECT_THROW(e.input_index("z"), input_error);
+  e.set_input("x", 1.0);
+  e.process();
+  EXPECT_LT(e.output("y"), 0.5);
+  e.set_input("x", 9.0);
+  e.process();
+  EXPECT_GT(e.output("y"), 0.5);
+}
+
+TEST(Engine, LockRangeClipsInputs) {
+  engine e(parse_fll(small_system));
+  e.set_input(0, 25.0);
+  EXPECT_EQ(e.input(0), 10.0);
+  e.set_input(0, -3.0);
+  EXPECT_EQ(e.input(0), 0.0);
+}
+
+TEST(Engine, LockPreviousKeepsTheLastValueUntilRestart) {
+  engine e(parse_fll(small_system));
+  e.set_input(0, 9.0);
+  e.process();
+  const double fired = e.output(0);
+  EXPECT_FALSE(std::isnan(fired));
+  e.set_input(0, std::nan(""));
+  e.process();
+  EXPECT_TRUE(e.activations(0).empty());
+  EXPECT_EQ(e.output(0), fired);
+  e.restart();
+  EXPECT_TRUE(std::isnan(e.output(0)));
+  e.set_input(0, std::nan(""));
+  e.process();
+  EXPECT_TRUE(std::isnan(e.output(0)));
+}
+
+TEST(Engine, RecordsActivationsInRuleOrder) {
+  engine e(parse_fll(small_system));
+  e.set_input(0, 5.0 - 1.0);
+  e.process();
+  ASSERT_EQ(e.activations(0).size(), 1u);
+  EXPECT_EQ(e.activations(0)[0].term, 0u);
+  EXPECT_NEAR(e.activations(0)[0].degree, 0.2, 1e-12);
+}
+
+}  // namespace
+}  // namespace gnp::fuzzy
