@@ -23,7 +23,8 @@ struct step_events {
   bool ball_contact = false;      ///< the robot touched the ball (a push or a kick)
   bool ball_wall_bounce = false;  ///< the ball bounced off a wall
   bool episode_end = false;       ///< this was the last step of the episode
-  int contact_wall = 0;           ///< the wall (1..4) of the robot's first wall contact, or 0
+  int contact_wall = 0;           ///< the wall (1..8) of the robot's first wall contact, or 0
+  int goal = 0;                   ///< with goals: the wall (2 or 4) whose goal the ball hit, or 0
 };
 
 struct observation {
@@ -36,7 +37,7 @@ struct observation {
   double heading_deg = 0.0;       ///< absolute heading in the field frame, 0 = +x
   double speed_mps = 0.0;         ///< forward speed of the robot centre, < 0 when reversing
   double turn_rate_dps = 0.0;     ///< heading rate, degrees per second, CCW +
-  int nearest_wall = 1;           ///< the wall (1..4) the wall sensors refer to
+  int nearest_wall = 1;           ///< the wall (1..8) the wall sensors refer to
 
   // Ground truth in the field frame, for fitness functions, traces and logs.
   double robot_x_m = 0.0;
