@@ -47,7 +47,8 @@ int run(const run_options& o) {
   const nlohmann::json resolved = resolve_config_from(raw, where);
   auto exp = make_experiment(resolved);
 
-  const std::filesystem::path dir = o.out.empty() ? default_run_directory() : o.out;
+  const std::filesystem::path dir =
+      o.out.empty() ? default_run_directory() : std::filesystem::path(o.out);
   const run_request request = make_request(dir, o.threads, o.quiet);
   prepare_run_directory(dir);
   write_file_atomic(dir / "config.json", dump_pretty(resolved));
