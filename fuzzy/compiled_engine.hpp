@@ -25,21 +25,24 @@ namespace gnp::fuzzy {
 
 class compiled_engine {
  public:
-  /// Per-caller mutable data. Make it with make_state(); reset it with restart().
+  /// Per-caller mutable data: make it with make_state(); it allocates nothing afterwards.
   struct state {
-    std::vector<double> inputs;                  ///< clipped input values
-    std::vector<double> memberships;             ///< degree of every input term
-    std::vector<double> outputs;                 ///< last value of every output
-    std::vector<double> previous;                ///< previous finite value (lock-previous)
-    std::vector<double> stack;                   ///< condition evaluation
-    std::vector<std::uint32_t> activated_count;  ///< per output
-    std::vector<std::uint32_t> activated_term;   ///< per output, `max_activations` slots
-    std::vector<double> activated_degree;
-    std::vector<std::uint8_t> activated_implication;
-    std::vector<double> samples;      ///< aggregated membership at the sample points
-    std::vector<double> term_degree;  ///< per output term, merged max-min activations
+    std::vector<double> inputs;        ///< input values after lock-range
+    std::vector<double> memberships;   ///< degree of every input term
+    std::vector<double> outputs;       ///< current value of every output
+    std::vector<double> previous;      ///< previous finite value of every output (lock-previous)
+    std::vector<double> stack;         ///< condition evaluation
+    std::vector<double> degrees;       ///< rule degrees of the current block
+    std::vector<std::uint32_t> fired;  ///< rules of the current block that fire
+    std::vector<std::uint32_t> activated_count;      ///< per output
+    std::vector<std::uint32_t> activated_term;       ///< per output, in its activation slots
+    std::vector<double> activated_degree;            ///< same slots
+    std::vector<std::int8_t> activated_implication;  ///< same slots; -1 for none
+    std::vector<double> merged;                      ///< per output term (max-min path)
+    std::vector<double> samples;                     ///< aggregated membership, left samples
+    std::vector<double> samples_right;               ///< Bisector's right-hand samples
 
-    /// Forgets previous values (fuzzylite's `Engine::restart`).
+    /// Forgets outputs and previous values (fuzzylite's `Engine::restart`).
     void restart() noexcept;
   };
 
@@ -52,8 +55,8 @@ class compiled_engine {
 
   state make_state() const;
 
-  /// One inference: `inputs` has input_count() values, `outputs` receives output_count().
-  /// Same semantics as engine::set_input for every input followed by engine::process.
+  /// One inference: `inputs` has input_count() values, `outputs` receives output_count(). The
+  /// same as engine::set_input for every input followed by engine::process and engine::output.
   void process(state& st, const double* inputs, double* outputs) const noexcept;
   void process(state& st, std::span<const double> inputs,
                std::span<double> outputs) const noexcept {
@@ -63,73 +66,88 @@ class compiled_engine {
  private:
   struct input_info {
     double minimum, maximum;
-    bool lock_range, enabled;
-    std::uint32_t first_term, term_count;
+    bool lock_range;
   };
-  struct op {  // one postfix step of a condition
-    enum kind_t : std::uint8_t { input_term, output_term, any, and_op, or_op } kind;
+  struct input_term {
+    std::uint32_t variable;
+    bool enabled;
+    term_kind kind;
+    double p[4];  ///< Triangle and Trapezoid vertices, evaluated inline
+    double height;
+  };
+  struct op {  ///< one postfix step of a condition
+    enum kind_t : std::uint8_t { input_term, output_term, any, zero, and_op, or_op } kind;
     std::uint8_t hedge_count;
     std::uint32_t first_hedge;
-    std::uint32_t index;   ///< input term slot, or output term slot
-    std::uint32_t output;  ///< output index, for output_term
+    std::uint32_t index;   ///< input term slot, or output term index
+    std::uint32_t output;  ///< for output_term
   };
   struct conclusion {
-    std::uint32_t output, term;  ///< term is the index within the output
-    std::uint32_t first_hedge;
-    std::uint8_t hedge_count;
+    std::uint32_t output, term;
+    std::uint32_t first_hedge, hedge_count;
   };
   struct rule_info {
     double weight;
     std::uint32_t first_op, op_count;
     std::uint32_t first_conclusion, conclusion_count;
-    std::uint32_t block;
-    /// Fast form for a condition `a and b and ...` of input propositions without hedges:
-    /// the input term slots (fold with the conjunction); empty otherwise.
-    std::uint32_t first_simple, simple_count;
-    bool simple;
+    /// A condition `p1 and p2 and ...` (or only `or`) over input propositions without hedges is
+    /// folded directly over these input term slots.
+    std::uint32_t first_slot, slot_count;
+    std::int8_t simple;  ///< 0: general, 1: and-chain or single, 2: or-chain
   };
   struct block_info {
     std::int8_t conjunction, disjunction, implication;  ///< -1 for none
-    bool enabled;
+    bool reads_outputs;  ///< a condition names an output: rules must run one after the other
     std::uint32_t first_rule, rule_count;
+    /// Every rule is `p1 and ... and pk` over input terms with Minimum: the rules' slots as a
+    /// dense rule_count x arity matrix (short chains padded by repeating their first slot).
+    std::uint32_t dense_arity;  ///< 0 when the block is not dense
+    std::uint32_t first_dense;
   };
   struct output_info {
     double minimum, maximum;
-    bool lock_range, enabled, lock_previous;
+    bool lock_range, enabled, lock_previous, integral;
     double default_value;
     std::int8_t aggregation;  ///< -1 for none
-    bool has_defuzzifier;
     defuzzifier defuzz;
     std::uint32_t first_term, term_count;
-    std::uint32_t first_activation, max_activations;  ///< slots in the state
-    std::uint32_t first_sample;  ///< offset of this output's sample table in m_table
-    std::uint32_t sample_count;  ///< resolution (integral defuzzifiers)
-    bool max_min;                ///< Maximum aggregation and only Minimum implications
+    std::uint32_t first_activation;
+    std::uint32_t first_x;      ///< sample points in m_table (integral)
+    std::uint32_t first_row;    ///< term rows in m_table, term_count x resolution
+    std::uint32_t first_right;  ///< Bisector: right-hand x then term rows
+    bool max_min_possible;      ///< Maximum aggregation, sampled terms only, Centroid
   };
 
   double condition(state& st, const rule_info& r, const block_info& b) const noexcept;
+  void emit(state& st, const block_info& b, std::uint32_t rule_in_block,
+            double degree) const noexcept;
   double activation_degree(const state& st, std::uint32_t output,
                            std::uint32_t term) const noexcept;
   double defuzzify(state& st, std::uint32_t o) const noexcept;
+  double integral(state& st, const output_info& info, std::uint32_t o) const noexcept;
+  double weighted(const state& st, const output_info& info, std::uint32_t o) const noexcept;
 
   fuzzy::system m_system;
   std::vector<input_info> m_inputs;
-  std::vector<term> m_input_terms;   ///< all input terms, flattened
-  std::vector<term> m_output_terms;  ///< all output terms, flattened
+  std::vector<input_term> m_input_terms;  ///< all input terms, flattened
+  std::vector<term> m_input_term_full;    ///< the same terms, for the kinds not inlined
+  std::vector<term> m_output_terms;       ///< all output terms, flattened
   std::vector<hedge> m_hedges;
   std::vector<op> m_ops;
-  std::vector<std::uint32_t> m_simple;
+  std::vector<std::uint32_t> m_slots;
+  std::vector<std::uint32_t> m_dense;  ///< dense slot matrices of the dense blocks
+  std::vector<double> m_dense_weight;  ///< their rule weights
   std::vector<conclusion> m_conclusions;
   std::vector<rule_info> m_rules;
   std::vector<block_info> m_blocks;
   std::vector<output_info> m_outputs;
-  /// Per integral output: its sample points, then one row of samples per term (terms that depend
-  /// on inputs have a row of NaN and are evaluated per call). Bisector has a second set of rows
-  /// at its right-hand sample points.
-  std::vector<double> m_table;
-  /// Per output term: [first, last) sample indices where its membership is not 0 (max-min path).
+  std::vector<double> m_table;  ///< sample points and sampled term memberships
+  /// Per output term: [begin, end) sample indices where its membership is > 0.
   std::vector<std::uint32_t> m_support_begin, m_support_end;
-  std::size_t m_max_stack = 0;
+  std::size_t m_activation_slots = 0;
+  std::size_t m_max_resolution = 0;
+  std::size_t m_max_stack = 1;
+  std::size_t m_max_block_rules = 0;
 };
 
 }  // namespace gnp::fuzzy

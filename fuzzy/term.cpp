@@ -111,22 +111,6 @@ std::span<const term_kind> all_term_kinds() noexcept {
   return kind_list;
 }
 
-bool is_eq(double a, double b) noexcept {
-  return a == b || std::abs(a - b) < tolerance || (a != a && b != b);
-}
-bool is_lt(double a, double b) noexcept {
-  return !(a == b || std::abs(a - b) < tolerance || (a != a && b != b)) && a < b;
-}
-bool is_le(double a, double b) noexcept {
-  return a == b || std::abs(a - b) < tolerance || (a != a && b != b) || a < b;
-}
-bool is_gt(double a, double b) noexcept {
-  return !(a == b || std::abs(a - b) < tolerance || (a != a && b != b)) && a > b;
-}
-bool is_ge(double a, double b) noexcept {
-  return a == b || std::abs(a - b) < tolerance || (a != a && b != b) || a > b;
-}
-
 term::term(std::string name, term_kind kind, std::vector<double> parameters)
     : m_name(std::move(name)), m_kind(kind), m_parameters(std::move(parameters)) {
   const kind_info& k = info(kind);

@@ -17,6 +17,7 @@
 // is NaN. Constant and Linear ignore x; Linear is c1*v1 + ... + cN*vN (+ c0 when there is one
 // more coefficient than inputs), where v are the current input values of the engine.
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -58,11 +59,25 @@ std::span<const term_kind> all_term_kinds() noexcept;
 /// fuzzylite's comparisons with the tolerance 1e-6 (`fl::fuzzylite::macheps()`): two values
 /// closer than the tolerance, or both NaN, are equal.
 inline constexpr double tolerance = 1e-6;
-bool is_eq(double a, double b) noexcept;
-bool is_lt(double a, double b) noexcept;
-bool is_le(double a, double b) noexcept;
-bool is_gt(double a, double b) noexcept;
-bool is_ge(double a, double b) noexcept;
+// Equivalent to fuzzylite's `a == b || |a - b| < tol || (both NaN)` and its companions, written
+// with one subtraction: a - b is exactly -(b - a), and every comparison with NaN is false.
+inline bool is_eq(double a, double b) noexcept {
+  return a == b || std::abs(a - b) < tolerance || (a != a && b != b);
+}
+inline bool is_lt(double a, double b) noexcept {
+  return (b - a) >= tolerance;
+}
+inline bool is_gt(double a, double b) noexcept {
+  return (a - b) >= tolerance;
+}
+inline bool is_le(double a, double b) noexcept {
+  const double d = a - b;
+  return d < tolerance || (d != d && (a == b || (a != a && b != b)));
+}
+inline bool is_ge(double a, double b) noexcept {
+  const double d = b - a;
+  return d < tolerance || (d != d && (a == b || (a != a && b != b)));
+}
 
 class term {
  public:

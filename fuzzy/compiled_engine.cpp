@@ -1,0 +1,605 @@
+#include "fuzzy/compiled_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gnp::fuzzy {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+double clip(double x, double lo, double hi) {
+  if (x > hi) return hi;
+  if (x < lo) return lo;
+  return x;
+}
+
+template <class E>
+std::int8_t code(const std::optional<E>& e) {
+  return e ? static_cast<std::int8_t>(*e) : std::int8_t{-1};
+}
+
+// Triangle exactly as term::membership computes it, inlined for input fuzzification.
+inline double triangle(const double* p, double h, double x) {
+  if (std::isnan(x)) return nan;
+  const double a = p[0], b = p[1], c = p[2];
+  if (is_lt(x, a) || is_gt(x, c)) return h * 0.0;
+  if (is_eq(x, b)) return h * 1.0;
+  if (is_lt(x, b)) {
+    if (a == -inf) return h * 1.0;
+    return h * (x - a) / (b - a);
+  }
+  if (c == inf) return h * 1.0;
+  return h * (c - x) / (c - b);
+}
+
+inline double fast_max(double a, double b) {
+  return a > b ? a : b;
+}
+inline double fast_min(double a, double b) {
+  return a < b ? a : b;
+}
+
+}  // namespace
+
+void compiled_engine::state::restart() noexcept {
+  std::fill(inputs.begin(), inputs.end(), nan);
+  std::fill(outputs.begin(), outputs.end(), nan);
+  std::fill(previous.begin(), previous.end(), nan);
+  std::fill(activated_count.begin(), activated_count.end(), 0u);
+}
+
+compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
+  validate(m_system);
+  std::vector<std::uint32_t> input_first;
+  for (std::size_t i = 0; i < m_system.inputs.size(); ++i) {
+    const input_variable& v = m_system.inputs[i];
+    m_inputs.push_back({v.minimum, v.maximum, v.lock_range});
+    input_first.push_back(static_cast<std::uint32_t>(m_input_terms.size()));
+    for (const term& t : v.terms) {
+      input_term it{static_cast<std::uint32_t>(i), v.enabled, t.kind(), {0, 0, 0, 0}, t.height()};
+      for (std::size_t k = 0; k < t.parameters().size() && k < 4; ++k)
+        it.p[k] = t.parameters()[k];
+      m_input_terms.push_back(it);
+      m_input_term_full.push_back(t);
+    }
+  }
+
+  std::vector<std::uint32_t> slots_per_output(m_system.outputs.size(), 0);
+  for (const rule_block& b : m_system.rule_blocks)
+    for (const rule& r : b.rules)
+      for (const proposition& c : r.conclusions)
+        ++slots_per_output[c.variable];
+
+  for (std::size_t o = 0; o < m_system.outputs.size(); ++o) {
+    const output_variable& v = m_system.outputs[o];
+    output_info info{};
+    info.minimum = v.minimum;
+    info.maximum = v.maximum;
+    info.lock_range = v.lock_range;
+    info.enabled = v.enabled;
+    info.lock_previous = v.lock_previous;
+    info.integral = v.defuzz->integral();
+    info.default_value = v.default_value;
+    info.aggregation = code(v.aggregation);
+    info.defuzz = *v.defuzz;
+    info.first_term = static_cast<std::uint32_t>(m_output_terms.size());
+    info.term_count = static_cast<std::uint32_t>(v.terms.size());
+    info.first_activation = static_cast<std::uint32_t>(m_activation_slots);
+    m_activation_slots += slots_per_output[o];
+    for (const term& t : v.terms)
+      m_output_terms.push_back(t);
+    m_support_begin.resize(m_output_terms.size(), 0);
+    m_support_end.resize(m_output_terms.size(), 0);
+    if (info.integral) {
+      const int n = info.defuzz.resolution;
+      m_max_resolution = std::max(m_max_resolution, static_cast<std::size_t>(n));
+      const double dx = (v.maximum - v.minimum) / n;
+      bool sampled_only = true;
+      auto add_rows = [&](const std::vector<double>& xs, bool record_support) {
+        for (std::size_t t = 0; t < v.terms.size(); ++t) {
+          const term& term_t = v.terms[t];
+          if (term_t.depends_on_inputs()) sampled_only = false;
+          std::uint32_t begin = static_cast<std::uint32_t>(n), end = 0;
+          for (int i = 0; i < n; ++i) {
+            const double y = term_t.depends_on_inputs() ? nan : term_t.membership(xs[i]);
+            // A NaN sample counts as 0 in the merged max-min path but not in the general one.
+            if (std::isnan(y) && !term_t.depends_on_inputs()) sampled_only = false;
+            m_table.push_back(y);
+            if (y > 0.0) {
+              begin = std::min(begin, static_cast<std::uint32_t>(i));
+              end = static_cast<std::uint32_t>(i + 1);
+            }
+          }
+          if (record_support) {
+            m_support_begin[info.first_term + t] = begin < end ? begin : 0;
+            m_support_end[info.first_term + t] = begin < end ? end : 0;
+          }
+        }
+      };
+      std::vector<double> xs(n);
+      for (int i = 0; i < n; ++i)
+        xs[i] = v.minimum + (i + 0.5) * dx;
+      info.first_x = static_cast<std::uint32_t>(m_table.size());
+      m_table.insert(m_table.end(), xs.begin(), xs.end());
+      info.first_row = static_cast<std::uint32_t>(m_table.size());
+      add_rows(xs, true);
+      if (info.defuzz.kind == defuzzifier_kind::bisector) {
+        for (int j = 0; j < n; ++j)
+          xs[j] = v.maximum - (j + 0.5) * dx;
+        info.first_right = static_cast<std::uint32_t>(m_table.size());
+        m_table.insert(m_table.end(), xs.begin(), xs.end());
+        add_rows(xs, false);
+      }
+      info.max_min_possible = sampled_only && v.aggregation == s_norm::maximum &&
+                              info.defuzz.kind == defuzzifier_kind::centroid &&
+                              std::isfinite(v.minimum + v.maximum);
+    }
+    m_outputs.push_back(info);
+  }
+
+  for (const rule_block& b : m_system.rule_blocks) {
+    if (!b.enabled) continue;
+    block_info bi{code(b.conjunction),
+                  code(b.disjunction),
+                  code(b.implication),
+                  false,
+                  static_cast<std::uint32_t>(m_rules.size()),
+                  0,
+                  0,
+                  0};
+    m_max_block_rules = std::max(m_max_block_rules, b.rules.size());
+    for (const rule& r : b.rules)
+      for (const condition_token& t : r.condition)
+        if (t.kind == condition_token::type::proposition && t.prop.output) bi.reads_outputs = true;
+    for (const rule& r : b.rules) {
+      rule_info ri{};
+      ri.weight = r.weight;
+      ri.first_op = static_cast<std::uint32_t>(m_ops.size());
+      std::size_t depth = 0;
+      bool simple = true;
+      std::int8_t chain = 0;
+      for (std::size_t k = 0; k < r.condition.size(); ++k) {
+        const condition_token& t = r.condition[k];
+        op o{};
+        if (t.kind == condition_token::type::and_op || t.kind == condition_token::type::or_op) {
+          o.kind = t.kind == condition_token::type::and_op ? op::and_op : op::or_op;
+          --depth;
+          const std::int8_t c = o.kind == op::and_op ? 1 : 2;
+          if (k % 2 != 0 || (chain != 0 && chain != c)) simple = false;
+          chain = c;
+        } else {
+          const proposition& p = t.prop;
+          ++depth;
+          m_max_stack = std::max(m_max_stack, depth);
+          o.first_hedge = static_cast<std::uint32_t>(m_hedges.size());
+          const bool any = !p.hedges.empty() && p.hedges.back() == hedge::any;
+          const std::size_t h = any ? p.hedges.size() - 1 : p.hedges.size();
+          m_hedges.insert(m_hedges.end(), p.hedges.begin(), p.hedges.begin() + h);
+          o.hedge_count = static_cast<std::uint8_t>(h);
+          const bool enabled =
+              p.output ? m_system.outputs[p.variable].enabled : m_system.inputs[p.variable].enabled;
+          if (!enabled) {
+            o.kind = op::zero;
+          } else if (any) {
+            o.kind = op::any;
+          } else if (p.output) {
+            o.kind = op::output_term;
+            o.output = static_cast<std::uint32_t>(p.variable);
+            o.index = static_cast<std::uint32_t>(p.term);
+          } else {
+            o.kind = op::input_term;
+            o.index = input_first[p.variable] + static_cast<std::uint32_t>(p.term);
+          }
+          if (o.kind != op::input_term || h != 0 || (k != 0 && k % 2 == 0)) simple = false;
+        }
+        m_ops.push_back(o);
+      }
+      ri.op_count = static_cast<std::uint32_t>(m_ops.size()) - ri.first_op;
+      if (simple) {
+        ri.first_slot = static_cast<std::uint32_t>(m_slots.size());
+        for (std::uint32_t k = 0; k < ri.op_count; ++k) {
+          const op& o = m_ops[ri.first_op + k];
+          if (o.kind == op::input_term) m_slots.push_back(o.index);
+        }
+        ri.slot_count = static_cast<std::uint32_t>(m_slots.size()) - ri.first_slot;
+        ri.simple = chain == 2 ? 2 : 1;
+      }
+      ri.first_conclusion = static_cast<std::uint32_t>(m_conclusions.size());
+      for (const proposition& c : r.conclusions) {
+        if (!m_system.outputs[c.variable].enabled) continue;
+        conclusion cc{static_cast<std::uint32_t>(c.variable), static_cast<std::uint32_t>(c.term),
+                      static_cast<std::uint32_t>(m_hedges.size()),
+                      static_cast<std::uint32_t>(c.hedges.size())};
+        m_hedges.insert(m_hedges.end(), c.hedges.begin(), c.hedges.end());
+        m_conclusions.push_back(cc);
+      }
+      ri.conclusion_count = static_cast<std::uint32_t>(m_conclusions.size()) - ri.first_conclusion;
+      m_rules.push_back(ri);
+    }
+    bi.rule_count = static_cast<std::uint32_t>(m_rules.size()) - bi.first_rule;
+    bool dense = b.conjunction == t_norm::minimum && bi.rule_count > 0;
+    std::uint32_t arity = 0;
+    for (std::uint32_t k = 0; k < bi.rule_count && dense; ++k) {
+      const rule_info& r = m_rules[bi.first_rule + k];
+      dense = r.simple == 1;
+      arity = std::max(arity, r.slot_count);
+    }
+    if (dense) {
+      bi.dense_arity = arity;
+      bi.first_dense = static_cast<std::uint32_t>(m_dense.size());
+      for (std::uint32_t k = 0; k < bi.rule_count; ++k) {
+        const rule_info& r = m_rules[bi.first_rule + k];
+        for (std::uint32_t a = 0; a < arity; ++a)
+          m_dense.push_back(m_slots[r.first_slot + (a < r.slot_count ? a : 0)]);
+        m_dense_weight.push_back(r.weight);
+      }
+    }
+    m_blocks.push_back(bi);
+  }
+}
+
+compiled_engine::state compiled_engine::make_state() const {
+  state st;
+  st.inputs.assign(m_inputs.size(), nan);
+  st.memberships.assign(m_input_terms.size(), 0.0);
+  st.outputs.assign(m_outputs.size(), nan);
+  st.previous.assign(m_outputs.size(), nan);
+  st.stack.assign(m_max_stack + 1, 0.0);
+  st.degrees.assign(m_max_block_rules + 1, 0.0);
+  st.fired.assign(m_max_block_rules + 1, 0);
+  st.activated_count.assign(m_outputs.size(), 0);
+  st.activated_term.assign(m_activation_slots, 0);
+  st.activated_degree.assign(m_activation_slots, 0.0);
+  st.activated_implication.assign(m_activation_slots, -1);
+  st.merged.assign(m_output_terms.size(), 0.0);
+  st.samples.assign(m_max_resolution, 0.0);
+  st.samples_right.assign(m_max_resolution, 0.0);
+  return st;
+}
+
+double compiled_engine::activation_degree(const state& st, std::uint32_t output,
+                                          std::uint32_t term_index) const noexcept {
+  const output_info& info = m_outputs[output];
+  const std::uint32_t count = st.activated_count[output];
+  double result = 0.0;
+  for (std::uint32_t a = 0; a < count; ++a) {
+    const std::uint32_t slot = info.first_activation + a;
+    if (st.activated_term[slot] != term_index) continue;
+    const double d = st.activated_degree[slot];
+    result = info.aggregation >= 0 ? compute(static_cast<s_norm>(info.aggregation), result, d)
+                                   : result + d;
+  }
+  return result;
+}
+
+double compiled_engine::condition(state& st, const rule_info& r,
+                                  const block_info& b) const noexcept {
+  const double* mu = st.memberships.data();
+  if (r.simple == 1) {
+    const std::uint32_t* s = m_slots.data() + r.first_slot;
+    double d = mu[s[0]];
+    if (r.slot_count > 1) {
+      const auto conj = static_cast<t_norm>(b.conjunction);
+      if (conj == t_norm::minimum) {
+        for (std::uint32_t k = 1; k < r.slot_count; ++k)
+          d = nan_min(d, mu[s[k]]);
+      } else {
+        for (std::uint32_t k = 1; k < r.slot_count; ++k)
+          d = compute(conj, d, mu[s[k]]);
+      }
+    }
+    return d;
+  }
+  if (r.simple == 2) {
+    const std::uint32_t* s = m_slots.data() + r.first_slot;
+    const auto disj = static_cast<s_norm>(b.disjunction);
+    double d = mu[s[0]];
+    for (std::uint32_t k = 1; k < r.slot_count; ++k)
+      d = compute(disj, d, mu[s[k]]);
+    return d;
+  }
+  double* stack = st.stack.data();
+  std::size_t top = 0;
+  for (std::uint32_t k = 0; k < r.op_count; ++k) {
+    const op& o = m_ops[r.first_op + k];
+    double degree;
+    switch (o.kind) {
+      case op::and_op:
+        --top;
+        stack[top - 1] = compute(static_cast<t_norm>(b.conjunction), stack[top - 1], stack[top]);
+        continue;
+      case op::or_op:
+        --top;
+        stack[top - 1] = compute(static_cast<s_norm>(b.disjunction), stack[top - 1], stack[top]);
+        continue;
+      case op::zero:
+        stack[top++] = 0.0;
+        continue;
+      case op::any:
+        degree = apply(hedge::any, nan);
+        break;
+      case op::output_term:
+        degree = activation_degree(st, o.output, o.index);
+        break;
+      case op::input_term:
+      default:
+        degree = mu[o.index];
+        break;
+    }
+    for (std::uint32_t h = o.hedge_count; h-- > 0;)
+      degree = apply(m_hedges[o.first_hedge + h], degree);
+    stack[top++] = degree;
+  }
+  return stack[top - 1];
+}
+
+void compiled_engine::emit(state& st, const block_info& b, std::uint32_t rule_in_block,
+                           double degree) const noexcept {
+  const rule_info& r = m_rules[b.first_rule + rule_in_block];
+  for (std::uint32_t c = 0; c < r.conclusion_count; ++c) {
+    const conclusion& cc = m_conclusions[r.first_conclusion + c];
+    double d = degree;
+    for (std::uint32_t h = cc.hedge_count; h-- > 0;)
+      d = apply(m_hedges[cc.first_hedge + h], d);
+    const std::uint32_t slot =
+        m_outputs[cc.output].first_activation + st.activated_count[cc.output]++;
+    st.activated_term[slot] = cc.term;
+    st.activated_degree[slot] = d;
+    st.activated_implication[slot] = b.implication;
+  }
+}
+
+void compiled_engine::process(state& st, const double* inputs, double* outputs) const noexcept {
+  const std::size_t ni = m_inputs.size();
+  for (std::size_t i = 0; i < ni; ++i) {
+    const input_info& in = m_inputs[i];
+    st.inputs[i] = in.lock_range ? clip(inputs[i], in.minimum, in.maximum) : inputs[i];
+  }
+  const std::span<const double> values(st.inputs);
+  const std::size_t nt = m_input_terms.size();
+  for (std::size_t k = 0; k < nt; ++k) {
+    const input_term& t = m_input_terms[k];
+    const double x = st.inputs[t.variable];
+    st.memberships[k] = t.kind == term_kind::triangle ? triangle(t.p, t.height, x)
+                                                      : m_input_term_full[k].membership(x, values);
+  }
+  std::fill(st.activated_count.begin(), st.activated_count.end(), 0u);
+  const double* mu = st.memberships.data();
+  const std::uint32_t* slots = m_slots.data();
+  std::uint32_t* fired = st.fired.data();
+  double* degrees = st.degrees.data();
+  for (const block_info& b : m_blocks) {
+    const bool minimum = b.conjunction == static_cast<std::int8_t>(t_norm::minimum);
+    // Degrees of all rules first, collecting the firing ones without a branch per rule.
+    std::uint32_t fired_count = 0;
+    if (b.dense_arity == 2) {
+      const std::uint32_t* s = m_dense.data() + b.first_dense;
+      const double* w = m_dense_weight.data() + (b.first_dense / 2);
+      for (std::uint32_t ri = 0; ri < b.rule_count; ++ri) {
+        const double degree = w[ri] * nan_min(mu[s[2 * ri]], mu[s[2 * ri + 1]]);
+        degrees[ri] = degree;
+        fired[fired_count] = ri;
+        fired_count += is_gt(degree, 0.0) ? 1u : 0u;
+      }
+      for (std::uint32_t f = 0; f < fired_count; ++f)
+        emit(st, b, fired[f], degrees[fired[f]]);
+      continue;
+    }
+    for (std::uint32_t ri = 0; ri < b.rule_count; ++ri) {
+      const rule_info& r = m_rules[b.first_rule + ri];
+      double c;
+      if (r.simple == 1 && minimum) {
+        const std::uint32_t* s = slots + r.first_slot;
+        c = mu[s[0]];
+        for (std::uint32_t k = 1; k < r.slot_count; ++k)
+          c = nan_min(c, mu[s[k]]);
+      } else {
+        c = condition(st, r, b);
+      }
+      const double degree = r.weight * c;
+      degrees[ri] = degree;
+      fired[fired_count] = ri;
+      fired_count += is_gt(degree, 0.0) ? 1u : 0u;
+      if (b.reads_outputs && fired_count > 0) {
+        emit(st, b, fired[0], degree);
+        fired_count = 0;
+      }
+    }
+    for (std::uint32_t f = 0; f < fired_count; ++f)
+      emit(st, b, fired[f], degrees[fired[f]]);
+  }
+  for (std::uint32_t o = 0; o < m_outputs.size(); ++o)
+    outputs[o] = defuzzify(st, o);
+}
+
+double compiled_engine::defuzzify(state& st, std::uint32_t o) const noexcept {
+  const output_info& info = m_outputs[o];
+  double& value = st.outputs[o];
+  if (!info.enabled) return value;
+  if (std::isfinite(value)) st.previous[o] = value;
+  double result;
+  if (st.activated_count[o] == 0) {
+    result =
+        (info.lock_previous && !std::isnan(st.previous[o])) ? st.previous[o] : info.default_value;
+  } else if (info.integral) {
+    result = integral(st, info, o);
+  } else {
+    result = weighted(st, info, o);
+  }
+  value = info.lock_range ? clip(result, info.minimum, info.maximum) : result;
+  return value;
+}
+
+double compiled_engine::weighted(const state& st, const output_info& info,
+                                 std::uint32_t o) const noexcept {
+  const std::span<const double> values(st.inputs);
+  const bool takagi_sugeno = info.defuzz.type == weighted_type::takagi_sugeno;
+  double sum = 0.0;
+  double weights = 0.0;
+  for (std::uint32_t a = 0; a < st.activated_count[o]; ++a) {
+    const std::uint32_t slot = info.first_activation + a;
+    const double w = st.activated_degree[slot];
+    const term& t = m_output_terms[info.first_term + st.activated_term[slot]];
+    const double z = takagi_sugeno ? t.membership(w, values)
+                                   : t.tsukamoto(w, info.minimum, info.maximum, values);
+    sum += w * z;
+    weights += w;
+  }
+  return info.defuzz.kind == defuzzifier_kind::weighted_average ? sum / weights : sum;
+}
+
+double compiled_engine::integral(state& st, const output_info& info,
+                                 std::uint32_t o) const noexcept {
+  if (!std::isfinite(info.minimum + info.maximum)) return nan;
+  const std::uint32_t n = static_cast<std::uint32_t>(info.defuzz.resolution);
+  const std::uint32_t count = st.activated_count[o];
+  const double* xs = m_table.data() + info.first_x;
+  double* mu = st.samples.data();
+
+  bool max_min = info.max_min_possible;
+  for (std::uint32_t a = 0; a < count && max_min; ++a) {
+    const std::uint32_t slot = info.first_activation + a;
+    max_min = st.activated_implication[slot] == static_cast<std::int8_t>(t_norm::minimum) &&
+              std::isfinite(st.activated_degree[slot]);
+  }
+  if (max_min) {
+    // max_r min(T_r(x), d_r) == max_t min(T_t(x), max of d over t's activations), exactly; and
+    // samples outside every activated term's support stay 0 and add nothing to the sums.
+    double* merged = st.merged.data() + info.first_term;
+    std::uint32_t lo = n, hi = 0;
+    for (std::uint32_t a = 0; a < count; ++a)
+      merged[st.activated_term[info.first_activation + a]] = 0.0;
+    for (std::uint32_t a = 0; a < count; ++a) {
+      const std::uint32_t slot = info.first_activation + a;
+      const std::uint32_t t = st.activated_term[slot];
+      merged[t] = fast_max(merged[t], st.activated_degree[slot]);
+      const std::uint32_t b = m_support_begin[info.first_term + t];
+      const std::uint32_t e = m_support_end[info.first_term + t];
+      if (b < e) {
+        lo = std::min(lo, b);
+        hi = std::max(hi, e);
+      }
+    }
+    if (lo >= hi) return nan;  // every sample is 0: 0 / 0
+    for (std::uint32_t i = lo; i < hi; ++i)
+      mu[i] = 0.0;
+    for (std::uint32_t a = 0; a < count; ++a) {
+      const std::uint32_t t = st.activated_term[info.first_activation + a];
+      const double d = merged[t];
+      if (d < 0.0) continue;  // this term is done
+      merged[t] = -1.0;
+      const double* row = m_table.data() + info.first_row + static_cast<std::size_t>(t) * n;
+      const std::uint32_t b = m_support_begin[info.first_term + t];
+      const std::uint32_t e = m_support_end[info.first_term + t];
+      for (std::uint32_t i = b; i < e; ++i)
+        mu[i] = fast_max(mu[i], fast_min(row[i], d));
+    }
+    double area = 0.0;
+    double xcentroid = 0.0;
+    for (std::uint32_t i = lo; i < hi; ++i) {
+      xcentroid += mu[i] * xs[i];
+      area += mu[i];
+    }
+    return xcentroid / area;
+  }
+
+  const auto agg = static_cast<s_norm>(info.aggregation);
+  const bool bisector = info.defuzz.kind == defuzzifier_kind::bisector;
+  double* mu_right = st.samples_right.data();
+  const std::span<const double> values(st.inputs);
+  auto fold = [&](double* out, std::uint32_t first_row) {
+    for (std::uint32_t i = 0; i < n; ++i)
+      out[i] = 0.0;
+    for (std::uint32_t a = 0; a < count; ++a) {
+      const std::uint32_t slot = info.first_activation + a;
+      const std::uint32_t t = st.activated_term[slot];
+      const double d = st.activated_degree[slot];
+      const auto imp = static_cast<t_norm>(st.activated_implication[slot]);
+      const term& term_t = m_output_terms[info.first_term + t];
+      if (term_t.depends_on_inputs()) {
+        const double y = term_t.membership(0.0, values);
+        for (std::uint32_t i = 0; i < n; ++i)
+          out[i] = compute(agg, out[i], compute(imp, y, d));
+      } else {
+        const double* row = m_table.data() + first_row + static_cast<std::size_t>(t) * n;
+        for (std::uint32_t i = 0; i < n; ++i)
+          out[i] = compute(agg, out[i], compute(imp, row[i], d));
+      }
+    }
+  };
+  fold(mu, info.first_row);
+  if (bisector) fold(mu_right, info.first_right + n);
+
+  switch (info.defuzz.kind) {
+    case defuzzifier_kind::centroid: {
+      double area = 0.0, xcentroid = 0.0;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        xcentroid += mu[i] * xs[i];
+        area += mu[i];
+      }
+      return xcentroid / area;
+    }
+    case defuzzifier_kind::bisector: {
+      const double* xr = m_table.data() + info.first_right;
+      std::uint32_t left = 0, right = 0;
+      double left_area = 0.0, right_area = 0.0;
+      double x_left = info.minimum, x_right = info.maximum;
+      for (std::uint32_t counter = 0; counter < n; ++counter) {
+        if (is_le(left_area, right_area)) {
+          x_left = xs[left];
+          left_area += mu[left];
+          ++left;
+        } else {
+          x_right = xr[right];
+          right_area += mu_right[right];
+          ++right;
+        }
+      }
+      return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+    }
+    case defuzzifier_kind::mean_of_maximum: {
+      double ymax = -1.0, xsmallest = info.minimum, xlargest = info.maximum;
+      bool same_plateau = false;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const double y = mu[i];
+        if (is_gt(y, ymax)) {
+          ymax = y;
+          xsmallest = xs[i];
+          xlargest = xs[i];
+          same_plateau = true;
+        } else if (same_plateau && is_eq(y, ymax)) {
+          xlargest = xs[i];
+        } else if (is_lt(y, ymax)) {
+          same_plateau = false;
+        }
+      }
+      return 0.5 * (xlargest + xsmallest);
+    }
+    case defuzzifier_kind::smallest_of_maximum: {
+      double ymax = -1.0, xsmallest = info.minimum;
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (is_gt(mu[i], ymax)) {
+          xsmallest = xs[i];
+          ymax = mu[i];
+        }
+      return xsmallest;
+    }
+    case defuzzifier_kind::largest_of_maximum: {
+      double ymax = -1.0, xlargest = info.maximum;
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (is_ge(mu[i], ymax)) {
+          ymax = mu[i];
+          xlargest = xs[i];
+        }
+      return xlargest;
+    }
+    default:
+      return nan;
+  }
+}
+
+}  // namespace gnp::fuzzy

@@ -1,0 +1,107 @@
+#include "fuzzy/compiled_engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fuzzy/engine.hpp"
+#include "fuzzy/fll.hpp"
+#include "tests/fuzzy/oracle.hpp"
+
+namespace gnp::fuzzy {
+namespace {
+
+::testing::AssertionResult same(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return ::testing::AssertionSuccess();
+  if (std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b))) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << format_number(a) << " != " << format_number(b);
+}
+
+TEST(CompiledEngine, MatchesTheInterpretedEngineOnEverySystem) {
+  for (const auto& path : test::oracle_systems()) {
+    SCOPED_TRACE(path.filename().string());
+    const fuzzy::system s = read_fll_file(path.string());
+    engine slow(s);
+    const compiled_engine fast(s);
+    auto st = fast.make_state();
+    auto rows = test::grid(s, test::grid_values(s.inputs.size(), 1500));
+    const auto extra = test::random_inputs(s, 1500, 7);
+    rows.insert(rows.end(), extra.begin(), extra.end());
+    std::vector<double> out(fast.output_count());
+    int failures = 0;
+    for (std::size_t r = 0; r < rows.size() && failures < 10; ++r) {
+      for (std::size_t i = 0; i < rows[r].size(); ++i)
+        slow.set_input(i, rows[r][i]);
+      slow.process();
+      fast.process(st, rows[r], out);
+      for (std::size_t o = 0; o < out.size(); ++o) {
+        const auto ok = same(out[o], slow.output(o));
+        if (!ok) {
+          ++failures;
+          ADD_FAILURE() << "row " << r << " output " << s.outputs[o].name << ": " << ok.message();
+        }
+      }
+    }
+  }
+}
+
+TEST(CompiledEngineOracle, EverySystemMatchesFuzzylite) {
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("compiled");
+  for (const auto& path : test::oracle_systems()) {
+    SCOPED_TRACE(path.filename().string());
+    const fuzzy::system s = read_fll_file(path.string());
+    const compiled_engine fast(s);
+    auto st = fast.make_state();
+    const auto rows = test::random_inputs(s, 300, 99);
+    const test::fld ref = test::fuzzylite_rows(path, rows, dir);
+    ASSERT_EQ(ref.rows.size(), rows.size());
+    std::vector<double> out(fast.output_count());
+    const std::size_t k = s.inputs.size();
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      fast.process(st, rows[r], out);
+      for (std::size_t o = 0; o < out.size(); ++o)
+        ASSERT_TRUE(
+            test::close(out[o], ref.rows[r][k + o], s.outputs[o].maximum - s.outputs[o].minimum))
+            << "row " << r << " output " << s.outputs[o].name;
+    }
+  }
+}
+
+TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {
+  const fuzzy::system s = read_fll_file((test::data_dir() / "lock_previous.fll").string());
+  const compiled_engine fast(s);
+  auto a = fast.make_state();
+  auto b = fast.make_state();
+  std::vector<double> out_a(3), out_b(3);
+  const double fire[2] = {1.0, 0.0};
+  const double none[2] = {5.0, 0.9};
+  fast.process(a, fire, out_a.data());
+  EXPECT_FALSE(std::isnan(out_a[0]));
+  fast.process(a, none, out_a.data());
+  fast.process(b, none, out_b.data());
+  EXPECT_FALSE(std::isnan(out_a[0])) << "lock-previous keeps the value of the previous call";
+  EXPECT_TRUE(std::isnan(out_b[0])) << "a fresh state has no previous value";
+  EXPECT_EQ(out_b[1], 0.25) << "alarm takes its default when no rule fires";
+  a.restart();
+  fast.process(a, none, out_a.data());
+  EXPECT_TRUE(std::isnan(out_a[0]));
+}
+
+TEST(CompiledEngine, BallPursuitSteersTowardsTheBall) {
+  const compiled_engine fast(read_fll_file((test::data_dir() / "ballpursuit_res100.fll").string()));
+  auto st = fast.make_state();
+  double out = 0.0;
+  const double left[2] = {-90.0, 100.0};
+  fast.process(st, left, &out);
+  EXPECT_LT(out, -5.0);
+  const double right[2] = {90.0, 100.0};
+  fast.process(st, right, &out);
+  EXPECT_GT(out, 5.0);
+  const double ahead[2] = {0.0, 100.0};
+  fast.process(st, ahead, &out);
+  EXPECT_NEAR(out, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace gnp::fuzzy
