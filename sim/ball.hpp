@@ -35,10 +35,11 @@ inline void roll_ball(ball_state& b, double decel_mps2, double rest_speed_mps,
     return;
   }
   // Constant deceleration along the direction of motion: mean speed over the substep is v - dv/2.
-  const double move = (dt_s * (v - 0.5 * dv)) / v;
+  const double inv_v = 1.0 / v;
+  const double move = dt_s * (v - 0.5 * dv) * inv_v;
   b.x_m += b.vx_mps * move;
   b.y_m += b.vy_mps * move;
-  const double scale = (v - dv) / v;
+  const double scale = (v - dv) * inv_v;
   b.vx_mps *= scale;
   b.vy_mps *= scale;
   if (v - dv < rest_speed_mps) {

@@ -54,4 +54,16 @@ struct wheel_speeds {
 wheel_speeds to_wheel_speeds(const command& c, double wheel_separation_m,
                              double wheel_speed_limit_mps, double dt_s) noexcept;
 
+/// `to_wheel_speeds` with its constants computed once, for a loop that converts many commands.
+/// `to_wheel_speeds` is this with the constants computed per call.
+class wheel_converter {
+ public:
+  wheel_converter(double wheel_separation_m, double wheel_speed_limit_mps, double dt_s) noexcept;
+  wheel_speeds operator()(const command& c) const noexcept;
+
+ private:
+  double m_limit_mps;
+  double m_half_diff_per_deg;  ///< wheel speed half difference per degree of steering
+};
+
 }  // namespace gnp::sim

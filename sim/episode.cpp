@@ -111,10 +111,10 @@ episode_metrics episode_runner::run(const scenario& sc, controller& ctrl, std::u
   if (hooks.trace != nullptr) hooks.trace->start(episode_index, *obs);
 
   const bool end_on_reach = m_options.on_reach == reach_action::end;
+  const wheel_converter convert(def.wheel_separation_m, def.wheel_speed_limit_mps, def.dt_s);
   for (std::uint64_t step = 1; step <= m_options.steps; ++step) {
     const command cmd = ctrl.act(*obs);
-    const wheel_speeds target =
-        to_wheel_speeds(cmd, def.wheel_separation_m, def.wheel_speed_limit_mps, def.dt_s);
+    const wheel_speeds target = convert(cmd);
     step_events ev = m_world.step(target);
     bool end = step == m_options.steps;
     if (reached()) {

@@ -39,6 +39,10 @@ class field {
   std::size_t size() const noexcept { return m_count; }
   const wall* begin() const noexcept { return m_walls.data(); }
   const wall* end() const noexcept { return m_walls.data() + m_count; }
+  /// The corner walls (ids 5..8), empty without corners; walls 1..4 always come first.
+  const wall* corners_begin() const noexcept {
+    return m_walls.data() + (m_count < 4 ? m_count : 4);
+  }
   /// The wall with this id (1..4 always, 5..8 with corners); nullptr otherwise.
   const wall* find(int id) const noexcept;
 

@@ -39,22 +39,22 @@ struct sinc_pair {
 };
 
 /// sin(h)/h, sin(h) and cos(h). For |h| <= 0.25 (every control step of a robot at the default
-/// limits) a Taylor polynomial is used, whose truncation error is far below one ulp; larger
-/// angles use the library functions.
+/// limits) Taylor polynomials are used, whose truncation errors (below 1e-17) are far below one
+/// ulp; they are evaluated in Estrin's scheme, which shortens the chain of dependent operations.
+/// Larger angles use the library functions.
 inline sinc_pair sinc_sin_cos(double h) noexcept {
   if (std::abs(h) <= 0.25) {
     const double h2 = h * h;
-    const double sinc =
-        1.0 +
-        h2 * (-1.0 / 6.0 +
-              h2 * (1.0 / 120.0 + h2 * (-1.0 / 5040.0 +
-                                        h2 * (1.0 / 362880.0 + h2 * (-1.0 / 39916800.0 +
-                                                                     h2 * (1.0 / 6227020800.0))))));
-    const double cos =
-        1.0 + h2 * (-0.5 + h2 * (1.0 / 24.0 +
-                                 h2 * (-1.0 / 720.0 +
-                                       h2 * (1.0 / 40320.0 +
-                                             h2 * (-1.0 / 3628800.0 + h2 * (1.0 / 479001600.0))))));
+    const double h4 = h2 * h2;
+    const double s0 = 1.0 - h2 * (1.0 / 6.0);
+    const double s1 = 1.0 / 120.0 - h2 * (1.0 / 5040.0);
+    const double s2 = 1.0 / 362880.0 - h2 * (1.0 / 39916800.0);
+    const double sinc = s0 + h4 * (s1 + h4 * s2);
+    const double c0 = 1.0 - h2 * 0.5;
+    const double c1 = 1.0 / 24.0 - h2 * (1.0 / 720.0);
+    const double c2 = 1.0 / 40320.0 - h2 * (1.0 / 3628800.0);
+    const double c3 = 1.0 / 479001600.0;
+    const double cos = c0 + h4 * (c1 + h4 * (c2 + h4 * c3));
     return {sinc, h * sinc, cos};
   }
   const double s = std::sin(h);

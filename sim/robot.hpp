@@ -46,10 +46,12 @@ inline double approach(double current, double target, double max_step) noexcept 
   return std::clamp(target, current - max_step, current + max_step);
 }
 
-/// Moves the robot along the exact arc of its current wheel speeds for `dt_s`.
-inline void integrate_robot(robot_state& r, double wheel_separation_m, double dt_s) noexcept {
+/// Moves the robot along the exact arc of its current wheel speeds for `dt_s`, given the
+/// precomputed `half_turn_per_mps` = dt_s / (2 wheel_separation_m): half the heading change per
+/// m/s of wheel speed difference.
+inline void integrate_robot_scaled(robot_state& r, double dt_s, double half_turn_per_mps) noexcept {
   const double v = 0.5 * (r.left_mps + r.right_mps);
-  const double h = 0.5 * (r.right_mps - r.left_mps) / wheel_separation_m * dt_s;
+  const double h = (r.right_mps - r.left_mps) * half_turn_per_mps;
   const sinc_pair t = sinc_sin_cos(h);
   // Heading halfway through the step: the direction of the chord.
   const double mid_cos = r.heading_cos * t.cos - r.heading_sin * t.sin;
@@ -67,6 +69,11 @@ inline void integrate_robot(robot_state& r, double wheel_separation_m, double dt
   if (a > pi) a -= 2.0 * pi;
   if (a <= -pi) a += 2.0 * pi;
   r.heading_rad = std::abs(a) > pi ? wrap_rad(a) : a;
+}
+
+/// Moves the robot along the exact arc of its current wheel speeds for `dt_s`.
+inline void integrate_robot(robot_state& r, double wheel_separation_m, double dt_s) noexcept {
+  integrate_robot_scaled(r, dt_s, dt_s / (2.0 * wheel_separation_m));
 }
 
 /// Half the extent of the robot square (half side `half_size_m`) along the unit direction

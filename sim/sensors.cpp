@@ -28,20 +28,43 @@ void sense(const field& f, double half_size_m, double wheel_separation_m, const 
   if (heading <= -180.0) heading += 360.0;
   out.heading_deg = heading;
 
-  double d = 0.0;
-  const wall& w = f.nearest(r.x_m, r.y_m, d);
-  out.nearest_wall = w.id;
+  // Walls 1..4 first, by their coordinates; the first in id order wins a tie.
+  const double ext = half_size_m * (std::abs(r.heading_cos) + std::abs(r.heading_sin));
+  double d = r.y_m;
+  int id = 1;
+  double outward = -90.0;
+  if (f.width_m() - r.x_m < d) {
+    d = f.width_m() - r.x_m;
+    id = 2;
+    outward = 0.0;
+  }
+  if (f.height_m() - r.y_m < d) {
+    d = f.height_m() - r.y_m;
+    id = 3;
+    outward = 90.0;
+  }
+  if (r.x_m < d) {
+    d = r.x_m;
+    id = 4;
+    outward = 180.0;
+  }
+  double clearance = d - ext;
+  for (const wall* w = f.corners_begin(); w != f.end(); ++w) {
+    const double dc = w->distance(r.x_m, r.y_m);
+    if (dc < d) {
+      d = dc;
+      id = w->id;
+      outward = w->outward_deg;
+    }
+    const double g = dc - square_extent(r, half_size_m, w->nx, w->ny);
+    if (g < clearance) clearance = g;
+  }
+  out.nearest_wall = id;
   out.wall_distance_m = d;
-  double rel = w.outward_deg - heading;
+  double rel = outward - heading;
   if (rel > 180.0) rel -= 360.0;
   if (rel <= -180.0) rel += 360.0;
   out.wall_angle_deg = rel;
-  double clearance = d - square_extent(r, half_size_m, w.nx, w.ny);
-  for (const wall& o : f) {
-    if (&o == &w) continue;
-    const double g = o.distance(r.x_m, r.y_m) - square_extent(r, half_size_m, o.nx, o.ny);
-    if (g < clearance) clearance = g;
-  }
   out.wall_clearance_m = clearance > 0.0 ? clearance : 0.0;
 
   out.speed_mps = r.speed_mps();

@@ -161,6 +161,7 @@ world::world(const world_def& def) : m_def(def) {
   m_ball_decel_mps2 = def.ball_rolling_friction * def.gravity_mps2;
   m_max_wheel_step_mps = def.wheel_accel_limit_mps2 > 0.0 ? def.wheel_accel_limit_mps2 * m_sub_dt_s
                                                           : std::numeric_limits<double>::infinity();
+  m_half_turn_per_mps = m_sub_dt_s / (2.0 * def.wheel_separation_m);
   m_robot = robot_state::at(0.5 * def.field_width_m, 0.5 * def.field_height_m, 0.0);
   m_ball = ball_state{0.75 * def.field_width_m, 0.5 * def.field_height_m, 0.0, 0.0};
 }
@@ -185,7 +186,7 @@ step_events world::step(const wheel_speeds& target) noexcept {
   for (int i = 0; i < m_def.substeps; ++i) {
     m_robot.left_mps = approach(m_robot.left_mps, tl, m_max_wheel_step_mps);
     m_robot.right_mps = approach(m_robot.right_mps, tr, m_max_wheel_step_mps);
-    integrate_robot(m_robot, m_def.wheel_separation_m, m_sub_dt_s);
+    integrate_robot_scaled(m_robot, m_sub_dt_s, m_half_turn_per_mps);
     if (const int w = collide_robot_walls(m_robot, m_half_size_m, m_field); w != 0) {
       if (!ev.wall_contact) ev.contact_wall = w;
       ev.wall_contact = true;

@@ -110,6 +110,7 @@ class world {
   double m_half_size_m;
   double m_ball_decel_mps2;
   double m_max_wheel_step_mps;  ///< per substep; infinity when unlimited
+  double m_half_turn_per_mps;   ///< sub_dt / (2 wheel separation)
 };
 
 }  // namespace gnp::sim

@@ -25,13 +25,32 @@ namespace gnp::sim {
 /// Pushes the robot square out of every wall; returns the id of the first wall it penetrated, or
 /// 0 if none.
 inline int collide_robot_walls(robot_state& r, double half_size_m, const field& f) noexcept {
+  // For the four axis-aligned walls the square reaches the same distance h (|cos| + |sin|)
+  // towards each of them, so they reduce to bounds on x and y.
+  const double ext = half_size_m * (std::abs(r.heading_cos) + std::abs(r.heading_sin));
   int first = 0;
-  for (const wall& w : f) {
-    const double gap = w.distance(r.x_m, r.y_m) - square_extent(r, half_size_m, w.nx, w.ny);
+  if (r.y_m < ext) {
+    r.y_m = ext;
+    first = 1;
+  }
+  if (r.x_m > f.width_m() - ext) {
+    r.x_m = f.width_m() - ext;
+    if (first == 0) first = 2;
+  }
+  if (r.y_m > f.height_m() - ext) {
+    r.y_m = f.height_m() - ext;
+    if (first == 0) first = 3;
+  }
+  if (r.x_m < ext) {
+    r.x_m = ext;
+    if (first == 0) first = 4;
+  }
+  for (const wall* w = f.corners_begin(); w != f.end(); ++w) {
+    const double gap = w->distance(r.x_m, r.y_m) - square_extent(r, half_size_m, w->nx, w->ny);
     if (gap < 0.0) {
-      r.x_m -= gap * w.nx;
-      r.y_m -= gap * w.ny;
-      if (first == 0) first = w.id;
+      r.x_m -= gap * w->nx;
+      r.y_m -= gap * w->ny;
+      if (first == 0) first = w->id;
     }
   }
   return first;
@@ -42,17 +61,37 @@ inline int collide_robot_walls(robot_state& r, double half_size_m, const field& 
 inline int collide_ball_walls(ball_state& b, double radius_m, double restitution,
                               const field& f) noexcept {
   int first = 0;
-  for (const wall& w : f) {
-    const double gap = w.distance(b.x_m, b.y_m) - radius_m;
+  auto bounce = [&first, restitution](double& v, int id) {
+    v = -restitution * v;
+    if (first == 0) first = id;
+  };
+  if (b.y_m < radius_m) {
+    b.y_m = radius_m;
+    if (b.vy_mps < 0.0) bounce(b.vy_mps, 1);
+  }
+  if (b.x_m > f.width_m() - radius_m) {
+    b.x_m = f.width_m() - radius_m;
+    if (b.vx_mps > 0.0) bounce(b.vx_mps, 2);
+  }
+  if (b.y_m > f.height_m() - radius_m) {
+    b.y_m = f.height_m() - radius_m;
+    if (b.vy_mps > 0.0) bounce(b.vy_mps, 3);
+  }
+  if (b.x_m < radius_m) {
+    b.x_m = radius_m;
+    if (b.vx_mps < 0.0) bounce(b.vx_mps, 4);
+  }
+  for (const wall* w = f.corners_begin(); w != f.end(); ++w) {
+    const double gap = w->distance(b.x_m, b.y_m) - radius_m;
     if (gap < 0.0) {
-      b.x_m -= gap * w.nx;
-      b.y_m -= gap * w.ny;
-      const double vn = b.vx_mps * w.nx + b.vy_mps * w.ny;
+      b.x_m -= gap * w->nx;
+      b.y_m -= gap * w->ny;
+      const double vn = b.vx_mps * w->nx + b.vy_mps * w->ny;
       if (vn < 0.0) {
         const double k = (1.0 + restitution) * vn;
-        b.vx_mps -= k * w.nx;
-        b.vy_mps -= k * w.ny;
-        if (first == 0) first = w.id;
+        b.vx_mps -= k * w->nx;
+        b.vy_mps -= k * w->ny;
+        if (first == 0) first = w->id;
       }
     }
   }

@@ -245,7 +245,7 @@ std::uint64_t hash_of(const std::vector<episode_metrics>& all) {
 // 100 fixed episodes of `pursue` on `random` (seed 2024, 600 steps each), each task writing its
 // own slot. The value was stored once from this implementation: a change to the physics, the
 // sensors, the scenarios or the metrics changes it, deliberately.
-constexpr std::uint64_t golden_pursue_hash = 0;
+constexpr std::uint64_t golden_pursue_hash = 0xa62f10165fb9c810ULL;
 
 std::vector<episode_metrics> pursue_batch(int threads) {
   const world_def world;
