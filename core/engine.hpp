@@ -163,6 +163,8 @@ class engine {
         if (i == m_parts.checkpoint_index) {
           report_progress();
           if (auto reason = should_stop(true)) {
+            for (auto& st : m_parts.stages)
+              st->finish();
             write_timing_row();
             if (m_progress) m_progress->finish();
             return *reason;

@@ -73,6 +73,9 @@ class stage {
  public:
   virtual ~stage() = default;
   virtual void run(engine_state<G>& state) = 0;
+  /// Completes work a stage left running in the background (the engine calls it before it
+  /// returns); rethrows a failure of that work.
+  virtual void finish() {}
 };
 
 /// What a stage factory may consult.
