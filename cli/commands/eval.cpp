@@ -1,0 +1,186 @@
+// `gnp eval --controller ID [--scenario ID] [--episodes N] [--steps N] [--seed S]
+//           [--trace FILE] [--json] [--world FILE] [--on-reach respawn|end] [--threads N]`
+//
+// Evaluates a controller over a batch of episodes and reports the metrics averaged over them
+// (see sim/metrics.hpp for the definitions). The default scenario is the held-out `test-set`,
+// one episode per start.
+//
+// The file is laid out in three steps, so new controller sources slot in without touching the
+// rest: `resolve_controller` (where the controller comes from: today a registered id; a RUN
+// directory or a --model file add their branch there), `evaluate` (runs the batch) and
+// `report` (prints it).
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "sim/controller.hpp"
+#include "sim/episode.hpp"
+#include "sim/scenario.hpp"
+
+namespace gnp::cli {
+namespace {
+
+struct eval_options {
+  std::string controller;
+  std::string scenario = "test-set";
+  std::string world;
+  std::string trace;
+  std::string on_reach = "respawn";
+  long long episodes = 0;  ///< 0: one per start of a fixed scenario, else 20
+  long long steps = 3600;
+  unsigned long long seed = 1;
+  int threads = 0;
+  bool json = false;
+};
+
+nlohmann::json plugin_spec(const std::string& text, const std::string& flag) {
+  if (text.empty() || text.front() != '{') return text;
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw input_error(flag, std::string("not a plug-in id or valid JSON: ") + e.what());
+  }
+}
+
+/// The controller to evaluate and how to describe it in the report.
+struct controller_source {
+  nlohmann::json description;
+  sim::controller_ptr controller;
+};
+
+controller_source resolve_controller(const eval_options& o) {
+  if (o.controller.empty())
+    throw input_error("--controller", "is required (a registered controller id)");
+  const nlohmann::json spec =
+      sim::controller_registry().resolve(plugin_spec(o.controller, "--controller"), "--controller");
+  return {spec, sim::controller_registry().create(spec, "--controller")};
+}
+
+struct eval_batch {
+  sim::world_def world;
+  sim::episode_options options;
+  nlohmann::json scenario_spec;
+  sim::scenario_ptr scenario;
+  std::uint64_t episodes = 0;
+};
+
+eval_batch resolve_batch(const eval_options& o) {
+  if (o.steps < 1) throw input_error("--steps", "must be >= 1, got " + std::to_string(o.steps));
+  if (o.episodes < 0)
+    throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
+  if (o.threads < 0)
+    throw input_error("--threads", "must be >= 0, got " + std::to_string(o.threads));
+  eval_batch b;
+  if (!o.world.empty()) {
+    try {
+      b.world = sim::world_def_from_json(read_json_file(o.world), "world");
+    } catch (const input_error& e) {
+      throw input_error(o.world, e.what());
+    }
+  }
+  b.options.steps = static_cast<std::uint64_t>(o.steps);
+  b.options.on_reach = o.on_reach == "end" ? sim::reach_action::end : sim::reach_action::respawn;
+  b.scenario_spec =
+      sim::scenario_registry().resolve(plugin_spec(o.scenario, "--scenario"), "--scenario");
+  b.scenario = sim::scenario_registry().create(b.scenario_spec, "--scenario", b.world);
+  b.episodes = o.episodes > 0                      ? static_cast<std::uint64_t>(o.episodes)
+               : b.scenario->distinct_starts() > 0 ? b.scenario->distinct_starts()
+                                                   : 20;
+  return b;
+}
+
+std::vector<sim::episode_metrics> evaluate(const sim::controller& controller, const eval_batch& b,
+                                           const eval_options& o) {
+  if (o.trace.empty())
+    return sim::run_episodes(b.world, b.options, *b.scenario, controller, o.seed, 0, b.episodes,
+                             o.threads);
+  const sim::trace_format format = sim::trace_writer::format_for(o.trace);
+  std::ofstream file(o.trace);
+  if (!file) throw input_error("--trace", "cannot write \"" + o.trace + "\"");
+  sim::trace_writer trace(file, format);
+  sim::episode_runner runner(b.world, b.options);
+  sim::episode_hooks hooks;
+  hooks.trace = &trace;
+  std::vector<sim::episode_metrics> out;
+  for (std::uint64_t i = 0; i < b.episodes; ++i) {
+    const sim::controller_ptr c = controller.clone();
+    out.push_back(runner.run(*b.scenario, *c, o.seed, i, hooks));
+  }
+  trace.finish();
+  return out;
+}
+
+void report(const controller_source& src, const eval_batch& b, const eval_options& o,
+            const std::vector<sim::episode_metrics>& results) {
+  const nlohmann::json summary = sim::summarize(results);
+  if (o.json) {
+    nlohmann::json per_episode = nlohmann::json::array();
+    for (const auto& m : results)
+      per_episode.push_back(sim::to_json(m));
+    std::cout << dump_pretty({{"command", "eval"},
+                              {"controller", src.description},
+                              {"scenario", b.scenario_spec},
+                              {"world", sim::to_json(b.world)},
+                              {"episode", sim::to_json(b.options)},
+                              {"seed", o.seed},
+                              {"summary", summary},
+                              {"per_episode", per_episode}});
+    return;
+  }
+  std::cout << "controller " << src.description.dump() << "\nscenario " << b.scenario_spec.dump()
+            << "\n"
+            << b.episodes << " episodes of " << b.options.steps << " steps, seed " << o.seed
+            << "; means per episode:\n";
+  const char* keys[] = {"balls_reached", "mean_time_to_reach_s", "mean_abs_ball_angle_deg",
+                        "wall_contacts", "wall_contact_steps",   "close_to_wall_steps",
+                        "ball_contacts", "mean_speed_mps",       "reversals",
+                        "distance_m"};
+  for (const char* k : keys) {
+    const nlohmann::json& v = summary.at(k);
+    char line[128];
+    if (v.is_null())
+      std::snprintf(line, sizeof line, "  %-24s %12s\n", k, "-");
+    else
+      std::snprintf(line, sizeof line, "  %-24s %12.4f\n", k, v.get<double>());
+    std::cout << line;
+  }
+  if (!o.trace.empty()) std::cout << "trace written to " << o.trace << "\n";
+}
+
+int run_eval(const eval_options& o) {
+  const controller_source src = resolve_controller(o);
+  const eval_batch batch = resolve_batch(o);
+  report(src, batch, o, evaluate(*src.controller, batch, o));
+  return exit_ok;
+}
+
+[[maybe_unused]] const bool registered = [] {
+  add_command({"eval", "Evaluate a controller over episodes and report averaged metrics", 45,
+               [](CLI::App& app) -> action {
+                 auto o = std::make_shared<eval_options>();
+                 app.add_option("--controller", o->controller,
+                                "controller id or {\"id\":..., \"params\":{...}}");
+                 app.add_option("--scenario", o->scenario, "scenario id (default test-set)");
+                 app.add_option("--episodes", o->episodes,
+                                "episodes (default: one per test-set start, else 20)");
+                 app.add_option("--steps", o->steps, "control steps per episode (default 3600)");
+                 app.add_option("--seed", o->seed, "run seed (default 1)");
+                 app.add_option("--trace", o->trace, "write a per-step trace (.csv or .json)");
+                 app.add_option("--world", o->world, "world definition JSON (default: FIRA small)");
+                 app.add_option("--on-reach", o->on_reach, "respawn (default) or end")
+                     ->check(CLI::IsMember({"respawn", "end"}));
+                 app.add_option("--threads", o->threads, "threads without --trace (0: all)");
+                 app.add_flag("--json", o->json, "print JSON instead of a table");
+                 return [o] { return run_eval(*o); };
+               }});
+  return true;
+}();
+
+}  // namespace
+}  // namespace gnp::cli
