@@ -1,0 +1,134 @@
+#include "evo/nodes/soccer_nodes.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace gnp::evo {
+
+double sensor_judgment::measure(const sim::observation& obs) const noexcept {
+  switch (m_sensor) {
+    case sensor::ball_angle:
+      return obs.ball_angle_deg;
+    case sensor::ball_distance:
+      return obs.ball_distance_m;
+    case sensor::wall_distance:
+      return obs.wall_distance_m;
+    case sensor::wall_angle:
+      return obs.wall_angle_deg;
+    case sensor::heading: {
+      const double u = obs.heading_deg + 45.0;
+      return u < 0.0 ? u + 360.0 : (u >= 360.0 ? u - 360.0 : u);
+    }
+  }
+  return 0.0;
+}
+
+void motion_node::process(const sim::observation&, double param, sim::command& cmd) {
+  const double scale = 0.75 + 0.5 * param;
+  switch (m_kind) {
+    case kind::forward:
+      cmd = sim::command::steer(m_value * scale, 0.0);
+      return;
+    case kind::turn: {
+      const double speed = cmd.mode == sim::command_mode::steer
+                               ? cmd.speed_mps
+                               : 0.5 * (cmd.left_mps + cmd.right_mps);
+      cmd = sim::command::steer(speed, m_value * scale);
+      return;
+    }
+    case kind::stop:
+      cmd = sim::command::stop();
+      return;
+  }
+}
+
+namespace {
+
+std::vector<double> thresholds_from(const nlohmann::json& p) {
+  const auto& t = p.at("thresholds");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!t[i].is_number())
+      throw input_error(join_path("thresholds", i), "must be a number, got " + t[i].dump());
+    out.push_back(t[i].get<double>());
+    if (i > 0 && !(out[i] > out[i - 1]))
+      throw input_error(join_path("thresholds", i), "thresholds must be strictly ascending");
+  }
+  if (out.empty()) throw input_error("thresholds", "needs at least one threshold");
+  return out;
+}
+
+void add_judgment(const char* id, const char* doc, sensor_judgment::sensor s,
+                  std::vector<double> defaults) {
+  node_function_registry().add({id, doc,
+                                schema().add({"thresholds",
+                                              param_type::array,
+                                              nlohmann::json(defaults),
+                                              {},
+                                              {},
+                                              {},
+                                              "ascending thresholds; branches = thresholds + 1"}),
+                                [s](const nlohmann::json& p) -> node_function_ptr {
+                                  return std::make_unique<sensor_judgment>(s, thresholds_from(p));
+                                }});
+}
+
+void add_motion(const char* id, const char* doc, motion_node::kind k, const char* key, double value,
+                const char* key_doc) {
+  schema sc;
+  if (k != motion_node::kind::stop) sc.number(key, value, std::nullopt, std::nullopt, key_doc);
+  node_function_registry().add(
+      {id, doc, sc, [k, key](const nlohmann::json& p) -> node_function_ptr {
+         return std::make_unique<motion_node>(
+             k, k == motion_node::kind::stop ? 0.0 : p.at(key).get<double>());
+       }});
+}
+
+[[maybe_unused]] const bool registered = [] {
+  using S = sensor_judgment::sensor;
+  add_judgment("ball_angle", "angle to the ball, deg (5 branches: far right .. far left)",
+               S::ball_angle, {-60.0, -15.0, 15.0, 60.0});
+  add_judgment("ball_distance", "distance to the ball, m (near, middle, far)", S::ball_distance,
+               {0.15, 0.45});
+  add_judgment("wall_distance", "distance to the nearest wall, m (near, middle, far)",
+               S::wall_distance, {0.08, 0.20});
+  add_judgment("wall_angle", "angle to the nearest wall, deg (5 branches)", S::wall_angle,
+               {-90.0, -30.0, 30.0, 90.0});
+  add_judgment("heading",
+               "absolute heading: east, north, west, south (measured as (heading + 45) mod 360)",
+               S::heading, {90.0, 180.0, 270.0});
+  using K = motion_node::kind;
+  const char* speed_doc = "nominal forward speed, m/s (the param gene scales it by 0.75..1.25)";
+  const char* turn_doc = "nominal heading change per step, deg, CCW + (scaled by 0.75..1.25)";
+  add_motion("forward_slow", "straight ahead, slowly", K::forward, "speed_mps", 0.2, speed_doc);
+  add_motion("forward_medium", "straight ahead, medium speed", K::forward, "speed_mps", 0.5,
+             speed_doc);
+  add_motion("forward_fast", "straight ahead, fast", K::forward, "speed_mps", 0.9, speed_doc);
+  add_motion("turn_left_small", "turn left a little, keeping the speed", K::turn, "steer_deg", 4.0,
+             turn_doc);
+  add_motion("turn_left_large", "turn left a lot, keeping the speed", K::turn, "steer_deg", 12.0,
+             turn_doc);
+  add_motion("turn_right_small", "turn right a little, keeping the speed", K::turn, "steer_deg",
+             -4.0, turn_doc);
+  add_motion("turn_right_large", "turn right a lot, keeping the speed", K::turn, "steer_deg", -12.0,
+             turn_doc);
+  add_motion("stop", "stop both wheels", K::stop, "", 0.0, "");
+  add_motion("reverse", "straight back", K::forward, "speed_mps", -0.3, speed_doc);
+  node_function_registry().add(
+      {"controller", "one step of a registered sim controller (pursue, flc-pursuit, ...)",
+       schema().any("controller", "pursue", "the controller: an id or {id, params}"),
+       [](const nlohmann::json& p) -> node_function_ptr {
+         return std::make_unique<controller_node>(
+             sim::controller_registry().create(p.at("controller"), "controller"));
+       },
+       [](nlohmann::json p, const std::string& path) {
+         p["controller"] =
+             sim::controller_registry().resolve(p.at("controller"), join_path(path, "controller"));
+         return p;
+       }});
+  return true;
+}();
+
+}  // namespace
+}  // namespace gnp::evo
