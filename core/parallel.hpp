@@ -4,11 +4,18 @@
 // Each task writes only its own slot, so results never depend on scheduling. An exception in a
 // task does not escape from a worker: it is kept for its slot, and after the loop the failure of
 // the lowest slot is reported, the same one whatever the thread count.
+//
+// ThreadSanitizer builds run the same loop on plain std::threads: the Debian oneTBB library is
+// not instrumented, so TSan cannot see its synchronisation and would flag every hand-over
+// between the task scheduler and the caller. With std::thread the TSan build still checks what
+// matters here, that the loop bodies (evaluations, simulations) share no mutable state.
 
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <oneapi/tbb/blocked_range.h>
@@ -39,6 +46,24 @@ class parallel_executor {
   template <class F>
   void for_each(std::size_t n, F&& f) {
     std::vector<std::exception_ptr> errors(n);
+#if defined(__SANITIZE_THREAD__)
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t i = next.fetch_add(1); i < n; i = next.fetch_add(1)) {
+        try {
+          f(i);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < m_threads; ++t)
+      pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool)
+      t.join();
+#else
     m_arena.execute([&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                         [&](const tbb::blocked_range<std::size_t>& range) {
@@ -51,6 +76,7 @@ class parallel_executor {
                           }
                         });
     });
+#endif
     for (std::size_t i = 0; i < n; ++i) {
       if (!errors[i]) continue;
       try {
