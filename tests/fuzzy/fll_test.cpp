@@ -61,7 +61,8 @@ TEST(Fll, ReportsLineNumbersOfBadValues) {
             "bad.fll:5: expected true or false after 'enabled:', got 'maybe'");
   EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: a Triangle 0 1\n"),
             "bad.fll:3: term 'a': Triangle needs 3 parameters (and an optional height), got 2");
-  EXPECT_EQ(error_of("Engine: e\nwhat is this\n"), "bad.fll:2: expected 'key: value', got 'what is this'");
+  EXPECT_EQ(error_of("Engine: e\nwhat is this\n"),
+            "bad.fll:2: expected 'key: value', got 'what is this'");
   EXPECT_EQ(error_of("Engine: e\n  range: 0 1\n"),
             "bad.fll:2: expected 'Engine:', 'InputVariable:', 'OutputVariable:' or 'RuleBlock:', "
             "got 'range:'");
@@ -72,9 +73,9 @@ TEST(Fll, ReportsLineNumbersOfBadValues) {
 }
 
 TEST(Fll, ReportsBadRulesAtTheirLine) {
-  const std::string text = header + "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n" +
-                           "  rule: if x is low then y is small\n" +
-                           "  rule: if x is medium then y is small\n";
+  const std::string text =
+      header + "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n" +
+      "  rule: if x is low then y is small\n" + "  rule: if x is medium then y is small\n";
   EXPECT_EQ(error_of(text),
             "bad.fll:14: expected a hedge or a term of 'x' after 'is', got 'medium' in 'rule: if x "
             "is medium then y is small'");
@@ -82,16 +83,18 @@ TEST(Fll, ReportsBadRulesAtTheirLine) {
                               "  implication: Minimum\n")
                 .find("bad.fll:11: expected an input or output variable after 'if', got 'z'"),
             std::string::npos);
-  EXPECT_NE(error_of(header + "RuleBlock: r\n  implication: Minimum\n  rule: if x is low then y is "
-                              "small with heavy\n")
-                .find("bad.fll:12: expected a number (the rule's weight) after 'with', got 'heavy'"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(header + "RuleBlock: r\n  implication: Minimum\n  rule: if x is low then y is "
+                        "small with heavy\n")
+          .find("bad.fll:12: expected a number (the rule's weight) after 'with', got 'heavy'"),
+      std::string::npos);
 }
 
 TEST(Fll, ValidationErrorsNameTheFileAndThePart) {
-  EXPECT_EQ(error_of(header + "RuleBlock: r\n  implication: none\n  rule: if x is low then y is small\n"),
-            "bad.fll: RuleBlock r: implication: the rule 'if x is low then y is small' concludes on "
-            "'y', whose defuzzifier needs an implication, got none");
+  EXPECT_EQ(
+      error_of(header + "RuleBlock: r\n  implication: none\n  rule: if x is low then y is small\n"),
+      "bad.fll: RuleBlock r: implication: the rule 'if x is low then y is small' concludes on "
+      "'y', whose defuzzifier needs an implication, got none");
   EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: 1 0\nOutputVariable: y\n  term: a "
                      "Constant 1\n  defuzzifier: WeightedAverage\n"),
             "bad.fll: InputVariable x: range: expected minimum <= maximum, got 1 0");
@@ -140,7 +143,8 @@ TEST(Fll, WrittenSystemEvaluatesLikeTheOriginal) {
       b.set_input(1, h);
       a.process();
       b.process();
-      for (std::size_t o = 0; o < 2; ++o) EXPECT_EQ(std::isnan(a.output(o)), std::isnan(b.output(o)));
+      for (std::size_t o = 0; o < 2; ++o)
+        EXPECT_EQ(std::isnan(a.output(o)), std::isnan(b.output(o)));
       if (!std::isnan(a.output(0))) {
         EXPECT_EQ(a.output(0), b.output(0));
       }
