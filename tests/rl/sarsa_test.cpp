@@ -119,3 +119,30 @@ TEST(Sarsa, CliffWalkingOnlineReturnBeatsQLearning) {
 
 }  // namespace
 }  // namespace gnp::rl
+
+namespace gnp::rl {
+namespace {
+
+// Stability: a fixed seed gives these exact results. A change here changes every trained table,
+// so it must be deliberate (values stored once from this implementation).
+TEST(Sarsa, GoldenResultForAFixedSeed) {
+  const cliff_walking cliff;
+  learner_params p;
+  p.alpha = 0.5;
+  p.gamma = 1.0;
+  sarsa l(cliff.states(), cliff.actions(), p);
+  rng r = rng::stream(2026, {tag("golden")});
+  std::size_t steps = 0;
+  for (int e = 0; e < 50; ++e)
+    steps += run_episode(cliff, l, r, 100000).steps;
+  double sum = 0;
+  for (const double v : l.q().values())
+    sum += v;
+  EXPECT_EQ(steps, 2851U);
+  EXPECT_EQ(sum, -0x1.261a020191ffep+11);
+  EXPECT_EQ(l.q()(cliff.start(), move_up), -0x1.ebdaa69f9aafep+3);
+  EXPECT_EQ(r.next(), 5466766272949954247ULL);
+}
+
+}  // namespace
+}  // namespace gnp::rl

@@ -1,11 +1,37 @@
 #include "rl/tabular_learner.hpp"
 
+#include <array>
+#include <cstdlib>
+#include <new>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "rl/expected_sarsa.hpp"
+#include "rl/fuzzy_q_learning.hpp"
+#include "rl/q_lambda.hpp"
 #include "rl/q_learning.hpp"
+#include "rl/sarsa.hpp"
 #include "rl/sarsa_lambda.hpp"
+#include "tests/rl/allocation_counter.hpp"
+
+std::atomic<std::size_t>& gnp::rl::testing::allocations() {
+  static std::atomic<std::size_t> n{0};
+  return n;
+}
+
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  gnp::rl::testing::allocations().fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace gnp::rl {
 namespace {
@@ -63,6 +89,60 @@ TEST(TabularLearner, ConstructorValidatesAndInitialises) {
   EXPECT_EQ(l.q()(1, 1), -2.0);
   p.gamma = -0.1;
   EXPECT_THROW(q_learning(2, 2, p), input_error);
+}
+
+template <class Learner>
+std::size_t allocations_in_steps(Learner& l, rng& r) {
+  const std::size_t before = testing::allocations().load();
+  std::size_t s = 0, a = l.select_action(s, r);
+  for (int i = 0; i < 1000; ++i) {
+    const std::size_t s2 = r.below(6);
+    const std::size_t a2 = l.select_action(s2, r);
+    if (i % 50 == 49) {
+      l.update_terminal(s, a, -1.0);
+      l.end_episode();
+    } else {
+      l.update(s, a, r.uniform(), s2, a2);
+    }
+    s = s2;
+    a = a2;
+  }
+  return testing::allocations().load() - before;
+}
+
+TEST(TabularLearner, PerStepCallsDoNotAllocate) {
+  learner_params p;
+  p.lambda = 0.9;
+  rng r(3);
+  sarsa a(6, 4, p);
+  q_learning b(6, 4, p);
+  expected_sarsa c(6, 4, p);
+  sarsa_lambda d(6, 4, p);
+  q_lambda e(6, 4, p);
+  p.policy = policy::softmax(0.5);
+  sarsa f(6, 4, p);
+  EXPECT_EQ(allocations_in_steps(a, r), 0U);
+  EXPECT_EQ(allocations_in_steps(b, r), 0U);
+  EXPECT_EQ(allocations_in_steps(c, r), 0U);
+  EXPECT_EQ(allocations_in_steps(d, r), 0U);
+  EXPECT_EQ(allocations_in_steps(e, r), 0U);
+  EXPECT_EQ(allocations_in_steps(f, r), 0U);
+
+  fuzzy_q_learning fql(3, {-1.0, 0.0, 1.0}, p);
+  std::array<double, 3> w = {0.2, 0.5, 0.3};
+  const std::size_t before = testing::allocations().load();
+  for (int i = 0; i < 1000; ++i) {
+    (void)fql.select(w, r);
+    w = {r.uniform(), r.uniform(), 0.1};
+    fql.update(r.uniform(), w);
+  }
+  EXPECT_EQ(testing::allocations().load() - before, 0U);
+  // The counter itself works.
+  const std::size_t probe = testing::allocations().load();
+  static int* volatile escaped = nullptr;  // keeps the pair from being elided
+  escaped = new int(1);
+  delete escaped;
+  EXPECT_EQ(testing::allocations().load() - probe, 1U);
 }
 
 }  // namespace
