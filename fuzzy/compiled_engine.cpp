@@ -150,7 +150,8 @@ compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
                   static_cast<std::uint32_t>(m_rules.size()),
                   0,
                   0,
-                  0};
+                  0,
+                  -1};
     m_max_block_rules = std::max(m_max_block_rules, b.rules.size());
     for (const rule& r : b.rules)
       for (const condition_token& t : r.condition)
@@ -236,6 +237,19 @@ compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
         for (std::uint32_t a = 0; a < arity; ++a)
           m_dense.push_back(m_slots[r.first_slot + (a < r.slot_count ? a : 0)]);
         m_dense_weight.push_back(r.weight);
+      }
+      bool nonnegative = true;
+      for (std::uint32_t k = 0; k < bi.rule_count; ++k)
+        nonnegative = nonnegative && m_rules[bi.first_rule + k].weight >= 0.0;
+      if (arity == 2 && nonnegative) {
+        const std::size_t slots_n = m_input_terms.size();
+        bi.first_offset = static_cast<std::int64_t>(m_by_first_offset.size());
+        for (std::size_t slot = 0; slot < slots_n; ++slot) {
+          m_by_first_offset.push_back(static_cast<std::uint32_t>(m_by_first.size()));
+          for (std::uint32_t k = 0; k < bi.rule_count; ++k)
+            if (m_dense[bi.first_dense + 2 * k] == slot) m_by_first.push_back(k);
+        }
+        m_by_first_offset.push_back(static_cast<std::uint32_t>(m_by_first.size()));
       }
     }
     m_blocks.push_back(bi);
@@ -367,6 +381,9 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
     st.memberships[k] = t.kind == term_kind::triangle ? triangle(t.p, t.height, x)
                                                       : m_input_term_full[k].membership(x, values);
   }
+  bool any_nan = false;
+  for (std::size_t k = 0; k < nt; ++k)
+    any_nan = any_nan || std::isnan(st.memberships[k]);
   std::fill(st.activated_count.begin(), st.activated_count.end(), 0u);
   const double* mu = st.memberships.data();
   const std::uint32_t* slots = m_slots.data();
@@ -376,6 +393,34 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
     const bool minimum = b.conjunction == static_cast<std::int8_t>(t_norm::minimum);
     // Degrees of all rules first, collecting the firing ones without a branch per rule.
     std::uint32_t fired_count = 0;
+    if (b.dense_arity == 2 && b.first_offset >= 0 && !any_nan) {
+      // A rule whose first proposition is <= 0 cannot fire (weights are >= 0 and nothing is
+      // NaN), so only the rules under the holding first propositions are evaluated.
+      const std::uint32_t* s = m_dense.data() + b.first_dense;
+      const double* w = m_dense_weight.data() + (b.first_dense / 2);
+      const std::uint32_t* offset = m_by_first_offset.data() + b.first_offset;
+      for (std::uint32_t slot = 0; slot < nt; ++slot) {
+        if (!(mu[slot] > 0.0)) continue;
+        for (std::uint32_t q = offset[slot]; q < offset[slot + 1]; ++q) {
+          const std::uint32_t ri = m_by_first[q];
+          const double degree = w[ri] * nan_min(mu[s[2 * ri]], mu[s[2 * ri + 1]]);
+          degrees[ri] = degree;
+          fired[fired_count] = ri;
+          fired_count += is_gt(degree, 0.0) ? 1u : 0u;
+        }
+      }
+      // Emit in rule order, as the rules are written.
+      for (std::uint32_t f = 1; f < fired_count; ++f) {
+        const std::uint32_t v = fired[f];
+        std::uint32_t g = f;
+        for (; g > 0 && fired[g - 1] > v; --g)
+          fired[g] = fired[g - 1];
+        fired[g] = v;
+      }
+      for (std::uint32_t f = 0; f < fired_count; ++f)
+        emit(st, b, fired[f], degrees[fired[f]]);
+      continue;
+    }
     if (b.dense_arity == 2) {
       const std::uint32_t* s = m_dense.data() + b.first_dense;
       const double* w = m_dense_weight.data() + (b.first_dense / 2);

@@ -103,6 +103,10 @@ class compiled_engine {
     /// dense rule_count x arity matrix (short chains padded by repeating their first slot).
     std::uint32_t dense_arity;  ///< 0 when the block is not dense
     std::uint32_t first_dense;
+    /// Dense pairs with weights >= 0: the rules grouped by their first slot, so that only rules
+    /// whose first proposition holds are looked at (m_by_first_offset, one entry per input term
+    /// slot plus one, into m_by_first). -1 when not available.
+    std::int64_t first_offset;
   };
   struct output_info {
     double minimum, maximum;
@@ -137,6 +141,8 @@ class compiled_engine {
   std::vector<std::uint32_t> m_slots;
   std::vector<std::uint32_t> m_dense;  ///< dense slot matrices of the dense blocks
   std::vector<double> m_dense_weight;  ///< their rule weights
+  std::vector<std::uint32_t> m_by_first_offset;
+  std::vector<std::uint32_t> m_by_first;
   std::vector<conclusion> m_conclusions;
   std::vector<rule_info> m_rules;
   std::vector<block_info> m_blocks;

@@ -49,8 +49,9 @@ struct output_variable {
   std::optional<std::size_t> find_term(std::string_view term_name) const noexcept;
   /// Member-wise; a NaN default equals a NaN default.
   friend bool operator==(const output_variable& a, const output_variable& b) {
-    const bool same_default = a.default_value == b.default_value ||
-                              (a.default_value != a.default_value && b.default_value != b.default_value);
+    const bool same_default =
+        a.default_value == b.default_value ||
+        (a.default_value != a.default_value && b.default_value != b.default_value);
     return same_default && a.name == b.name && a.description == b.description &&
            a.enabled == b.enabled && a.minimum == b.minimum && a.maximum == b.maximum &&
            a.lock_range == b.lock_range && a.aggregation == b.aggregation && a.defuzz == b.defuzz &&

@@ -27,6 +27,9 @@ TEST(CompiledEngine, MatchesTheInterpretedEngineOnEverySystem) {
     auto rows = test::grid(s, test::grid_values(s.inputs.size(), 1500));
     const auto extra = test::random_inputs(s, 1500, 7);
     rows.insert(rows.end(), extra.begin(), extra.end());
+    // NaN inputs fire no rule on them (and take the engines off their sparse paths).
+    for (std::size_t r = 0; r < rows.size(); r += 37)
+      rows[r][r % rows[r].size()] = std::nan("");
     std::vector<double> out(fast.output_count());
     int failures = 0;
     for (std::size_t r = 0; r < rows.size() && failures < 10; ++r) {
