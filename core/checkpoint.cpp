@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <regex>
 
 namespace gnp {
 
@@ -16,12 +15,18 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
     const std::filesystem::path& dir) {
   std::vector<std::pair<std::uint64_t, std::filesystem::path>> out;
   if (!std::filesystem::is_directory(dir)) return out;
-  static const std::regex name(R"(gen-(\d{6,})\.(json|cbor))");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    std::smatch m;
+    if (!entry.is_regular_file()) continue;
+    // gen-NNNNNN.json or gen-NNNNNN.cbor, six digits or more.
     const std::string file = entry.path().filename().string();
-    if (entry.is_regular_file() && std::regex_match(file, m, name))
-      out.emplace_back(std::stoull(m[1].str()), entry.path());
+    const std::size_t dot = file.rfind('.');
+    if (file.rfind("gen-", 0) != 0 || dot == std::string::npos || dot < 10) continue;
+    const std::string ext = file.substr(dot + 1);
+    const std::string digits = file.substr(4, dot - 4);
+    if ((ext != "json" && ext != "cbor") ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    out.emplace_back(std::stoull(digits), entry.path());
   }
   std::sort(out.begin(), out.end());
   return out;
