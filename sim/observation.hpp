@@ -33,7 +33,7 @@ struct observation {
   double ball_distance_m = 0.0;   ///< robot centre to ball centre
   double wall_angle_deg = 0.0;    ///< direction of the nearest wall (its closest point)
   double wall_distance_m = 0.0;   ///< robot centre to the nearest wall line
-  double wall_clearance_m = 0.0;  ///< robot body (the rotated square) to the nearest wall, >= 0
+  double wall_clearance_m = 0.0;  ///< robot body (rotated square) to the closest wall, >= 0
   double heading_deg = 0.0;       ///< absolute heading in the field frame, 0 = +x
   double speed_mps = 0.0;         ///< forward speed of the robot centre, < 0 when reversing
   double turn_rate_dps = 0.0;     ///< heading rate, degrees per second, CCW +
