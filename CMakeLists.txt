@@ -30,6 +30,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Order follows the dependency direction of the layout: a folder only uses folders above it.
 add_subdirectory(core)
+# The MPI island transport (core/islands/mpi_link.cpp) is compiled in only on request; the
+# default build needs no MPI. Only that file sees MPI's headers and flags; the rest of the
+# framework just links the library.
+if(GNP_WITH_MPI)
+  # Only the C API is used; the deprecated C++ bindings stay out.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set_source_files_properties(core/islands/mpi_link.cpp TARGET_DIRECTORY gnp_core PROPERTIES
+                              COMPILE_DEFINITIONS GNP_WITH_MPI
+                              INCLUDE_DIRECTORIES "${MPI_CXX_INCLUDE_DIRS}")
+  target_link_libraries(gnp_core PUBLIC $<LINK_ONLY:MPI::MPI_CXX>)
+endif()
 foreach(folder fuzzy rl sim control evo fitness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})

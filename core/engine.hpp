@@ -8,9 +8,12 @@
 // same state and produce the same bytes.
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +31,21 @@ struct stop_reason {
   std::string what;
   int signal = 0;  ///< nonzero when a signal asked to stop
 };
+
+/// What the stop criteria look at, as one population sees it after its checkpoint stage. An
+/// island model combines the votes of all islands (evaluations summed, best and elapsed time
+/// maximised, the first signal kept) so that every island takes the same decision.
+struct stop_vote {
+  std::uint64_t generation = 0;
+  std::uint64_t evaluations = 0;
+  double best = std::numeric_limits<double>::quiet_NaN();  ///< best fitness so far; NaN: none
+  double elapsed_seconds = 0;                              ///< wall time of this invocation
+  int signal = 0;                                          ///< a pending SIGINT/SIGTERM, or 0
+};
+
+/// Turns one population's vote into the decision of all populations (a collective call: every
+/// island calls it at the same point of the same generation). The identity for a plain run.
+using stop_coordinator = std::function<stop_vote(const stop_vote& mine)>;
 
 template <Genome G>
 class engine {
@@ -51,6 +69,8 @@ class engine {
   }
 
   engine_state<G>& state() noexcept { return m_state; }
+  /// Makes every stop decision collective (island model); see stop_coordinator.
+  void set_stop_coordinator(stop_coordinator c) { m_coordinator = std::move(c); }
   const engine_state<G>& state() const noexcept { return m_state; }
 
   /// A new run: prepares the problem, draws the initial population and runs until a stop.
@@ -127,20 +147,24 @@ class engine {
 
   std::optional<stop_reason> should_stop(bool check_signal) const {
     const nlohmann::json& stop = stop_config();
-    if (check_signal && stop_signal() != 0)
-      return stop_reason{"signal " + std::to_string(stop_signal()), stop_signal()};
-    if (m_state.generation + 1 >= stop.at("generations").get<std::uint64_t>())
+    stop_vote v;
+    v.generation = m_state.generation;
+    v.evaluations = m_state.evaluations;
+    if (m_state.best) v.best = m_state.best->fitness;
+    v.elapsed_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_state.started).count();
+    v.signal = check_signal ? stop_signal() : 0;
+    if (m_coordinator) v = m_coordinator(v);
+    if (v.signal != 0) return stop_reason{"signal " + std::to_string(v.signal), v.signal};
+    if (v.generation + 1 >= stop.at("generations").get<std::uint64_t>())
       return stop_reason{"generation limit"};
     const auto budget = stop.at("max_evaluations").get<std::uint64_t>();
-    if (budget > 0 && m_state.evaluations >= budget) return stop_reason{"evaluation budget"};
-    if (!stop.at("target_fitness").is_null() && m_state.best &&
-        m_state.best->fitness >= stop.at("target_fitness").get<double>())
+    if (budget > 0 && v.evaluations >= budget) return stop_reason{"evaluation budget"};
+    if (!stop.at("target_fitness").is_null() && !std::isnan(v.best) &&
+        v.best >= stop.at("target_fitness").get<double>())
       return stop_reason{"target fitness"};
     const double max_seconds = stop.at("max_seconds").get<double>();
-    if (max_seconds > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_state.started).count() >=
-            max_seconds)
-      return stop_reason{"wall time"};
+    if (max_seconds > 0 && v.elapsed_seconds >= max_seconds) return stop_reason{"wall time"};
     return std::nullopt;
   }
 
@@ -182,6 +206,7 @@ class engine {
   engine_state<G> m_state;
   run_settings m_settings;
   std::optional<progress_line> m_progress;
+  stop_coordinator m_coordinator;
 };
 
 }  // namespace gnp

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/islands/island_config.hpp"
 #include "core/schema.hpp"
 #include "core/sha256.hpp"
 
@@ -78,7 +79,12 @@ nlohmann::json resolve_common_fields(const nlohmann::json& config) {
   out["checkpoint"] = checkpoint_schema().resolve(out.at("checkpoint"), "checkpoint");
   if (out.at("genome").is_null()) throw input_error("genome", "is required");
   if (out.at("problem").is_null()) throw input_error("problem", "is required");
-  if (out.at("islands").is_null()) out.erase("islands");
+  if (out.at("islands").is_null())
+    out.erase("islands");
+  else
+    out["islands"] =
+        resolve_islands(out.at("islands"), out.at("population_size").get<std::size_t>(),
+                        out.at("checkpoint").at("keep_last").get<long long>());
   return out;
 }
 
@@ -104,6 +110,8 @@ std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved) {
 std::string config_identity_hash(const nlohmann::json& resolved) {
   nlohmann::json identity = resolved;
   identity.erase("stop");
+  // How long islands wait for each other is a property of the machine, not of the experiment.
+  if (identity.contains("islands")) identity["islands"].erase("timeout_seconds");
   return sha256_hex(identity.dump());
 }
 
@@ -150,6 +158,8 @@ std::string annotate_config(const nlohmann::json& resolved) {
   add_schema_docs(top_schema(), "", docs);
   add_schema_docs(stop_schema(), "/stop", docs);
   add_schema_docs(checkpoint_schema(), "/checkpoint", docs);
+  for (const auto& [pointer, doc] : island_field_docs())
+    docs[pointer] = doc;
   const auto it = experiment_kinds().find(resolved.at("genome").at("id").get<std::string>());
   if (it != experiment_kinds().end())
     for (auto& [k, v] : it->second->field_docs(resolved))

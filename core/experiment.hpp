@@ -14,8 +14,11 @@
 //   pipeline         [{id, params}, ...]: the stages of one generation
 //   stop             {generations, max_evaluations, target_fitness, max_seconds}
 //   checkpoint       {keep_last, keep_every, format}
-// The SHA-256 of everything but `stop` identifies the experiment: a run may be resumed with
-// more generations or another budget, never with another experiment.
+//   islands          optional: the island model (core/islands/island_config.hpp); a pipeline
+//                    of a config with islands gets a `migrate` stage before `checkpoint`
+// The SHA-256 of everything but `stop` (and `islands.timeout_seconds`) identifies the
+// experiment: a run may be resumed with more generations or another budget, never with another
+// experiment.
 
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +38,9 @@ struct run_request {
   int threads = 0;  ///< 0: all hardware threads
 };
 
+struct island_hooks;   // core/islands/island_hooks.hpp
+struct island_result;  // core/islands/island_hooks.hpp
+
 class experiment {
  public:
   virtual ~experiment() = default;
@@ -43,6 +49,12 @@ class experiment {
   virtual int run(const run_request& request) = 0;
   /// Continues from a checkpoint document (already checked against the config's hash).
   virtual int resume(const nlohmann::json& checkpoint, const run_request& request) = 0;
+  /// One island of an island-model run (core/islands/island_runner.hpp drives these): like
+  /// `run` and `resume`, with the island's seed, ids, link and collective stop decisions;
+  /// prints nothing at the end.
+  virtual island_result run_island(const run_request& request, const island_hooks& hooks) = 0;
+  virtual island_result resume_island(const nlohmann::json& checkpoint, const run_request& request,
+                                      const island_hooks& hooks) = 0;
 };
 
 class experiment_kind {

@@ -9,6 +9,7 @@
 
 #include "core/engine.hpp"
 #include "core/experiment.hpp"
+#include "core/islands/island_hooks.hpp"
 #include "core/operators.hpp"
 
 namespace gnp {
@@ -33,6 +34,7 @@ class basic_experiment_kind final : public experiment_kind {
     nlohmann::json pipeline = out.at("pipeline").is_null() ? m_default_pipeline : out["pipeline"];
     if (!pipeline.is_array() || pipeline.empty())
       throw input_error("pipeline", "must be a non-empty array of stages");
+    if (out.contains("islands")) insert_migrate_stage(pipeline);
     std::size_t checkpoints = 0;
     for (std::size_t i = 0; i < pipeline.size(); ++i) {
       pipeline[i] = stage_registry<G>().resolve(pipeline[i], join_path("pipeline", i));
@@ -74,6 +76,23 @@ class basic_experiment_kind final : public experiment_kind {
 
  private:
   using parts = typename engine<G>::parts;
+
+  // Islands migrate right before the checkpoint, so that a checkpoint holds the population after
+  // migration and a resume (after the checkpoint stage) never migrates twice.
+  static void insert_migrate_stage(nlohmann::json& pipeline) {
+    for (const auto& st : pipeline)
+      if (st.is_object() && st.value("id", "") == "migrate") return;
+    for (std::size_t i = 0; i < pipeline.size(); ++i) {
+      const auto& st = pipeline[i];
+      const bool checkpoint =
+          st == "checkpoint" || (st.is_object() && st.value("id", "") == "checkpoint");
+      if (checkpoint) {
+        pipeline.insert(pipeline.begin() + static_cast<std::ptrdiff_t>(i),
+                        nlohmann::json{{"id", "migrate"}});
+        return;
+      }
+    }
+  }
 
   template <class Registry>
   static void add_plugin_docs(const Registry& reg, const nlohmann::json& ref,
@@ -123,7 +142,37 @@ class basic_experiment_kind final : public experiment_kind {
       return finish(m_engine.resume(checkpoint, request.settings, executor), request);
     }
 
+    island_result run_island(const run_request& request, const island_hooks& hooks) override {
+      connect(hooks);
+      m_engine.state().next_id = hooks.first_id;
+      parallel_executor executor(request.threads);
+      return outcome(m_engine.run(request.settings, executor));
+    }
+
+    island_result resume_island(const nlohmann::json& checkpoint, const run_request& request,
+                                const island_hooks& hooks) override {
+      connect(hooks);
+      parallel_executor executor(request.threads);
+      return outcome(m_engine.resume(checkpoint, request.settings, executor));
+    }
+
    private:
+    void connect(const island_hooks& hooks) {
+      m_engine.state().seed = hooks.seed;
+      m_engine.state().islands = hooks.link;
+      m_engine.set_stop_coordinator(hooks.coordinate);
+    }
+
+    island_result outcome(stop_reason why) const {
+      const auto& s = m_engine.state();
+      island_result r;
+      r.why = std::move(why);
+      r.generation = s.generation;
+      r.evaluations = s.evaluations;
+      if (s.best) r.best = s.best->fitness;
+      return r;
+    }
+
     int finish(const stop_reason& why, const run_request& request) {
       const auto& s = m_engine.state();
       if (why.signal != 0) {

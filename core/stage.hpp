@@ -26,6 +26,8 @@
 
 namespace gnp {
 
+class island_link;  // core/islands/island_link.hpp
+
 /// Settings of one invocation of the engine that are not part of the experiment's identity.
 struct run_settings {
   std::filesystem::path dir;  ///< the run directory
@@ -46,6 +48,8 @@ struct engine_state {
   const run_settings* settings = nullptr;
   parallel_executor* executor = nullptr;
   std::chrono::steady_clock::time_point started{};
+  /// The island model's connection to the other islands; null in a plain run.
+  island_link* islands = nullptr;
 
   // The evolving state; all of it is in the checkpoint.
   std::uint64_t generation = 0;

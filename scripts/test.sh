@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds gnp three times and runs the test suite in each build:
-#   release  - the whole suite, warnings as errors, plus the clang-format check;
+#   release  - the whole suite, warnings as errors, plus the clang-format check; built with the
+#              MPI island transport, whose tests (tests/islands/mpi.sh) run mpirun -np 2;
 #   asan     - the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer;
 #   tsan     - the tests that touch threads (their names contain Parallel, Threads or Cli)
 #              under ThreadSanitizer.
@@ -10,6 +11,8 @@ cd "$(dirname "$0")/.."
 scripts/deps.sh test
 
 jobs=$(nproc)
+# Open MPI refuses to run as root unless told that it is meant (CI containers run as root).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 configure() {  # dir, extra cmake args...
   local dir=$1
   shift
@@ -21,7 +24,7 @@ mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' 2>/dev/null || find . -name 
 if ((${#sources[@]})); then clang-format --dry-run --Werror "${sources[@]}"; fi
 
 echo "== release build"
-configure build/release -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_BENCH=ON
+configure build/release -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_BENCH=ON -DGNP_WITH_MPI=ON
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 

@@ -9,6 +9,9 @@
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/experiment.hpp"
+#include "core/islands/island_runner.hpp"
+#include "core/islands/manifest.hpp"
+#include "core/islands/mpi_link.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
 
@@ -23,6 +26,7 @@ struct run_options {
   std::optional<long long> generations;
   std::optional<long long> max_evaluations;
   std::string checkpoint_format;
+  std::optional<long long> islands;
   bool quiet = false;
 };
 
@@ -35,6 +39,25 @@ run_request make_request(const std::filesystem::path& dir, int threads, bool qui
   return r;
 }
 
+// Under mpirun every rank runs one island. Bad input is reported by rank 0 alone (every rank
+// finds the same problem); any other failure ends the whole job with MPI_Abort.
+template <class F>
+int on_every_rank(const mpi_session& session, F&& body) {
+  try {
+    return body();
+  } catch (const input_error&) {
+    if (session.rank() != 0) return exit_bad_input;
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "gnp: failed: island " << session.rank() << ": " << e.what() << "\n";
+    mpi_session::abort(exit_failure);
+  }
+}
+
+std::string mpi_resume_command(const std::filesystem::path& dir, std::size_t ranks) {
+  return "mpirun -np " + std::to_string(ranks) + " gnp resume " + dir.string();
+}
+
 int run(const run_options& o) {
   nlohmann::json raw = load_config(o.config);
   const std::string where = o.config.empty() ? embedded_default_config_name() : o.config;
@@ -44,16 +67,58 @@ int run(const run_options& o) {
   if (o.generations) raw["stop"]["generations"] = *o.generations;
   if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
   if (!o.checkpoint_format.empty()) raw["checkpoint"]["format"] = o.checkpoint_format;
+  if (o.islands) {
+    if (*o.islands < 1)
+      throw input_error("--islands", "must be >= 1, got " + std::to_string(*o.islands));
+    raw["islands"]["count"] = *o.islands;
+  }
+  std::optional<mpi_session> session;
+  if (launched_by_mpi()) {
+    session.emplace();
+    // One island per rank unless the config or --islands says how many.
+    if (!raw.contains("islands") || !raw["islands"].is_object() ||
+        !raw["islands"].contains("count"))
+      raw["islands"]["count"] = session->size();
+  }
   const nlohmann::json resolved = resolve_config_from(raw, where);
   auto exp = make_experiment(resolved);
 
   const std::filesystem::path dir =
       o.out.empty() ? default_run_directory() : std::filesystem::path(o.out);
   const run_request request = make_request(dir, o.threads, o.quiet);
+  if (session) {
+    return on_every_rank(*session, [&] {
+      const auto count = resolved.at("islands").at("count").get<std::size_t>();
+      if (count != session->size())
+        throw input_error(where + ": islands.count",
+                          "is " + std::to_string(count) + " but mpirun started " +
+                              std::to_string(session->size()) + " ranks (one island per rank)");
+      const auto link = session->link(resolved.at("islands").at("timeout_seconds").get<double>());
+      // Rank 0 prepares the directory; every rank learns whether that worked.
+      std::string problem;
+      if (session->rank() == 0) {
+        try {
+          prepare_run_directory(dir);
+          write_file_atomic(dir / "config.json", dump_pretty(resolved));
+          if (!o.quiet)
+            std::cerr << "gnp: run directory " << dir.string() << " (" << count << " islands on "
+                      << count << " MPI ranks)\n";
+        } catch (const input_error& e) {
+          problem = e.what();  // already names --out
+        }
+      }
+      const auto status = link->all_gather(problem);
+      if (!status[0].empty()) throw input_error("", status[0]);
+      install_stop_handlers();
+      return run_linked_island(resolved, request, *link, nullptr,
+                               mpi_resume_command(dir, session->size()));
+    });
+  }
   prepare_run_directory(dir);
   write_file_atomic(dir / "config.json", dump_pretty(resolved));
   if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
   install_stop_handlers();
+  if (resolved.contains("islands")) return run_islands_in_process(resolved, request);
   return exp->run(request);
 }
 
@@ -62,6 +127,7 @@ struct resume_options {
   int threads = 0;
   std::optional<long long> generations;
   std::optional<long long> max_evaluations;
+  std::optional<long long> islands;
   bool quiet = false;
 };
 
@@ -78,6 +144,50 @@ int resume(const resume_options& o) {
   const nlohmann::json resolved = resolve_config_from(raw, config_file.string());
   const std::string hash = config_identity_hash(resolved);
   const run_request request = make_request(dir, o.threads, o.quiet);
+
+  if (launched_by_mpi()) {
+    mpi_session session;
+    return on_every_rank(session, [&] {
+      if (!resolved.contains("islands"))
+        throw input_error(dir.string(), "is not an island run; resume it without mpirun");
+      const auto count = resolved.at("islands").at("count").get<std::size_t>();
+      if (count != session.size())
+        throw input_error(dir.string(),
+                          "the run has " + std::to_string(count) +
+                              " islands; it cannot resume on " + std::to_string(session.size()) +
+                              " MPI ranks (use mpirun -np " + std::to_string(count) + ")");
+      const auto point =
+          find_resume_point(dir, count, hash, session.rank() == 0 ? &std::cerr : nullptr);
+      const auto link = session.link(resolved.at("islands").at("timeout_seconds").get<double>());
+      // Every rank has read the manifest before rank 0 may rewrite config.json.
+      link->all_gather({});
+      if (session.rank() == 0 && changed) write_file_atomic(config_file, dump_pretty(resolved));
+      if (session.rank() == 0 && !o.quiet)
+        std::cerr << "gnp: resuming " << dir.string() << " (" << count
+                  << " islands on MPI ranks) from " << point.manifest.filename().string() << "\n";
+      install_stop_handlers();
+      return run_linked_island(resolved, request, *link, &point.documents.at(session.rank()),
+                               mpi_resume_command(dir, session.size()));
+    });
+  }
+  if (resolved.contains("islands")) {
+    const std::size_t asked = o.islands ? static_cast<std::size_t>(std::max(0LL, *o.islands)) : 0;
+    if (o.islands && *o.islands < 1)
+      throw input_error("--islands", "must be >= 1, got " + std::to_string(*o.islands));
+    const auto count = resolved.at("islands").at("count").get<std::size_t>();
+    if (o.islands && static_cast<std::size_t>(*o.islands) != count)
+      throw input_error("--islands",
+                        "the run in " + dir.string() + " has " + std::to_string(count) +
+                            " islands; it cannot resume with " + std::to_string(*o.islands));
+    if (changed) {
+      // Check before rewriting config.json that the run can resume at all.
+      find_resume_point(dir, resolved.at("islands").at("count").get<std::size_t>(), hash, nullptr);
+      write_file_atomic(config_file, dump_pretty(resolved));
+    }
+    install_stop_handlers();
+    return resume_islands_in_process(resolved, request, asked);
+  }
+  if (o.islands) throw input_error("--islands", "the run in " + dir.string() + " has no islands");
 
   auto candidates = list_checkpoints(dir / "checkpoints");
   for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
@@ -117,6 +227,9 @@ int resume(const resume_options& o) {
                                 "override stop.max_evaluations");
                  app.add_option("--checkpoint-format", o->checkpoint_format,
                                 "json or cbor (overrides checkpoint.format)");
+                 app.add_option("--islands", o->islands,
+                                "island model with K islands in this process (sets "
+                                "islands.count); under mpirun, one island per rank");
                  app.add_flag("--quiet,-q", o->quiet, "no progress line or messages");
                  return [o] { return run(*o); };
                }});
@@ -127,6 +240,8 @@ int resume(const resume_options& o) {
                  app.add_option("--threads", o->threads, "evaluation threads (0: all cores)");
                  app.add_option("--generations", o->generations, "new total number of generations");
                  app.add_option("--max-evaluations", o->max_evaluations, "new evaluation budget");
+                 app.add_option("--islands", o->islands,
+                                "island count of the run (checked; a run keeps its count)");
                  app.add_flag("--quiet,-q", o->quiet, "no progress line or messages");
                  return [o] { return resume(*o); };
                }});

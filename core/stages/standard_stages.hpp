@@ -1,7 +1,8 @@
 #pragma once
 // Registers the generic stages for genome type G: evaluate, hill_climb, log, checkpoint, select,
-// vary. A genome kind calls this once from its registration unit.
+// vary, and the island model's migrate. A genome kind calls this once from its registration unit.
 
+#include "core/islands/migrate_stage.hpp"
 #include "core/stages/checkpoint_stage.hpp"
 #include "core/stages/evaluate.hpp"
 #include "core/stages/hill_climb.hpp"
@@ -27,6 +28,12 @@ void register_standard_stages() {
            "Writes the generation's checkpoint and best.json (exactly one per pipeline).", schema(),
            [](const nlohmann::json&, const stage_setup<G>& setup) -> std::unique_ptr<stage<G>> {
              return std::make_unique<checkpoint_stage<G>>(setup.index + 1);
+           }});
+  reg.add({"migrate",
+           "Island model migration per the config's `islands` (put before `checkpoint` "
+           "automatically); does nothing in a run without islands.",
+           schema(), [](const nlohmann::json&, const stage_setup<G>&) -> std::unique_ptr<stage<G>> {
+             return std::make_unique<migrate_stage<G>>();
            }});
   reg.add({"select", "Tournament selection of the parent pool.",
            schema().integer("tournament_size", 2, 1, 1000,
