@@ -1,0 +1,82 @@
+// GNP execution cost: one GNP-RL control step (the program alone), and one full controlled step
+// (the program with online Sarsa, the simulator with sensors, reward and fitness observation),
+// for the genome space of configs/gnp-rl-pursuit.json (2 sub-nodes, 43 nodes). The issue's
+// target for the full controlled step is 200 ns. Pin to one core for stable figures:
+// taskset -c 1 gnp_bench_gnp.
+
+#include <benchmark/benchmark.h>
+
+#include "core/json_io.hpp"
+#include "evo/gnp_program.hpp"
+#include "fitness/soccer_problem.hpp"
+#include "sim/episode.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+using namespace gnp;
+
+const nlohmann::json& config() {
+  static const nlohmann::json c =
+      read_json_file(std::string(GNP_SOURCE_DIR) + "/configs/gnp-rl-pursuit.json");
+  return c;
+}
+
+const evo::gnp_space& space() {
+  static const evo::gnp_space s(config().at("genome").at("params"));
+  return s;
+}
+
+/// A genome evolved for a few generations would be better; a random one visits more nodes per
+/// step (fewer processing nodes reached early), so it is the harder case for the executor.
+evo::gnp_genome genome() {
+  rng r(42);
+  return space().random(r);
+}
+
+void BM_gnp_control_step(benchmark::State& state) {
+  evo::gnp_program p(space(), genome());
+  p.reset({1, 0});
+  std::vector<sim::observation> inputs(256);
+  rng r(7);
+  for (auto& o : inputs) {
+    o.ball_angle_deg = r.uniform(-180.0, 180.0);
+    o.ball_distance_m = r.uniform(0.0, 1.5);
+    o.wall_distance_m = r.uniform(0.04, 0.6);
+    o.wall_angle_deg = r.uniform(-180.0, 180.0);
+    o.heading_deg = r.uniform(-180.0, 180.0);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const sim::command c = p.act(inputs[k++ & 255]);
+    p.learn(inputs[k & 255], 0.01);
+    benchmark::DoNotOptimize(c);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_gnp_control_step);
+
+void BM_gnp_rl_controlled_step(benchmark::State& state) {
+  const nlohmann::json resolved_problem =
+      problem_registry<evo::gnp_genome>().resolve(config().at("problem"), "problem");
+  const fitness::soccer_problem prob(resolved_problem.at("params"), space());
+  evo::gnp_genome g = genome();
+  std::uint64_t steps = 0;
+  std::uint64_t generation = 0;
+  for (auto _ : state) {
+    const eval_context ctx{1, generation++, 0, tag("evaluate")};
+    const fitness::soccer_run run = prob.run(g, ctx);
+    for (const auto& e : run.episodes)
+      steps += e.steps;
+    benchmark::DoNotOptimize(run.result.fitness);
+  }
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+      benchmark::Counter::kIs1000);
+  state.SetItemsProcessed(static_cast<std::int64_t>(steps));
+}
+BENCHMARK(BM_gnp_rl_controlled_step)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
