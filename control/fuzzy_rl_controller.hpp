@@ -1,0 +1,77 @@
+#pragma once
+// Fuzzy-RL controllers (methods 2b and 4): fuzzy Q-learning (rl/fuzzy_q_learning.hpp) over the
+// fuzzy partition of an FLL file.
+//
+// Each step the rules of the partition fire with strengths w_i(obs) (product of the input
+// memberships, fuzzy_partition.hpp); every firing rule picks one of the candidate actions of
+// the file (action_set.hpp), greedily or, in learning mode, by the learner's policy; the command
+// is the firing-weighted action:
+//
+//   steering = sum_i phi_i steering[o_i]      (degrees per step, phi_i = w_i / sum_k w_k)
+//   speed    = sum_i phi_i speed[o_i]         (m/s; the fixed `speed_mps` without speed actions)
+//
+// In learning mode `learn(next, r)` performs the fuzzy Q-learning update with the strengths of
+// `next`, which are kept for the next `act` (so each observation is fuzzified once). A step is
+// terminal only when the episode ends on a reach (on_reach = end); a time limit is not.
+// Exploration and greedy ties draw from gnp::rng::stream(seed, {episode_index,
+// tag("controller")}), set by reset().
+//
+// Registered ids (parameters in rl_controller_params.hpp), differing in their partition file:
+//   fuzzy-rl        configs/fuzzy/rl-pursuit.fll   ball pursuit: angle to the ball (7 terms)
+//   fuzzy-rl-avoid  configs/fuzzy/rl-avoid.fll     wall avoidance: nearest wall angle, distance
+//   fuzzy-rl-multi  configs/fuzzy/rl-multi.fll     pursuit with wall avoidance (method 4): ball
+//                                                  angle (7 terms), wall angle, wall distance
+//
+// Learned state (to_json / from_json): rl::fuzzy_q_learning::save(), i.e.
+// {"params": learner_params, "table": fuzzy_q_table}.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "control/action_set.hpp"
+#include "control/fuzzy_partition.hpp"
+#include "control/rl_controller_params.hpp"
+#include "core/rng.hpp"
+#include "rl/fuzzy_q_learning.hpp"
+#include "sim/controller.hpp"
+
+namespace gnp::control {
+
+class fuzzy_rl_controller final : public sim::controller {
+ public:
+  /// Every rule starts with the learner's initial_q for every candidate action.
+  explicit fuzzy_rl_controller(const rl_controller_params& p);
+
+  void reset(const sim::episode_context& ctx) override;
+  sim::command act(const sim::observation& obs) override;
+  bool learns() const override { return m_mode == rl_mode::learning; }
+  void learn(const sim::observation& next, double reward) override;
+  void end_episode(const sim::observation& last) override;
+  sim::controller_ptr clone() const override {
+    return std::make_unique<fuzzy_rl_controller>(*this);
+  }
+  nlohmann::json to_json() const override { return m_fql.save(); }
+  /// Throws `gnp::input_error` at `state.…` for a table of another shape; unchanged on error.
+  void from_json(const nlohmann::json& state) override { m_fql.load(state, "state"); }
+
+  rl_mode mode() const noexcept { return m_mode; }
+  void set_mode(rl_mode m) noexcept { m_mode = m; }
+  const rl::fuzzy_q_learning& learner() const noexcept { return m_fql; }
+  const fuzzy_partition& partition() const noexcept { return m_partition; }
+  const action_set& actions() const noexcept { return *m_actions; }
+
+ private:
+  fuzzy_partition m_partition;
+  std::shared_ptr<const action_set> m_actions;
+  rl::fuzzy_q_learning m_fql;
+  gnp::rng m_rng;
+  rl_mode m_mode;
+  double m_speed_mps;
+  std::vector<double> m_firing;
+  std::vector<double> m_next_firing;
+  bool m_cached = false;  ///< m_firing already holds the strengths of observation m_cached_step
+  std::uint64_t m_cached_step = 0;
+};
+
+}  // namespace gnp::control
