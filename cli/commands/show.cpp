@@ -79,8 +79,14 @@ int show(const show_options& o) {
     const eval_context ctx{x.config.at("seed").get<std::uint64_t>(), generation, 0, tag("show")};
     const fitness::soccer_run run = x.soccer->run(g, ctx, ro);
     visits = evo::visit_counts{run.node_visits, run.sub_visits};
+    nlohmann::json objectives = nlohmann::json::object();
+    const auto names = x.soccer->objective_names();
+    for (std::size_t k = 0; k < names.size() && k < run.result.objectives.size(); ++k)
+      objectives[names[k]] = detail::number_or_null(run.result.objectives[k]);
     test = {{"fitness", run.result.fitness},
             {"episodes", run.episodes.size()},
+            {"objectives", objectives},
+            {"metrics", sim::summarize(run.episodes)},
             {"guard_trips", run.guard_trips}};
   }
   const evo::visit_counts* v = visits ? &*visits : nullptr;
@@ -99,7 +105,7 @@ int show(const show_options& o) {
     std::cout << (v ? "never visited: " : "unreachable: ") << s.at("unused").dump() << "\n";
     if (!test.is_null())
       std::cout << "test fitness " << test.at("fitness") << " over " << test.at("episodes")
-                << " episodes (no learning, greedy)\n";
+                << " episodes (no learning, greedy); " << test.at("objectives").dump() << "\n";
     std::cout << "use --dot for Graphviz or --json for the structure\n";
   }
   return exit_ok;
