@@ -10,7 +10,7 @@ island_config 12 >cfg.json
 [[ $(wc -l <full/stats.csv) -eq $((1 + 3 * 12)) ]] || fail "merged stats.csv: expected 36 rows"
 "$GNP" run --config cfg.json --islands 3 --threads 1 --out part --quiet --generations 5
 "$GNP" resume part --generations 12 --threads 2 --quiet
-same_islands full part 3
+same_islands full part 3 --final-only
 echo "threads 2 vs 1 + resume: identical"
 
 expect_bad_input "cannot resume with 2" "$GNP" resume part --islands 2 --quiet

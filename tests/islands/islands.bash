@@ -14,12 +14,14 @@ print(json.dumps(c))
 PY
 }
 
-# Every byte of two island runs but timing: merged and per-island stats, manifests, checkpoints.
-same_islands() {  # RUN_A RUN_B ISLANDS
+# Every byte of two island runs but timing: merged and per-island stats, manifests, checkpoints
+# (with --final-only, only each island's newest checkpoint: a resumed run's older ones hold the
+# shorter stop.generations it was started with).
+same_islands() {  # RUN_A RUN_B ISLANDS [--final-only]
   cmp "$1/stats.csv" "$2/stats.csv" || fail "merged stats.csv differs between $1 and $2"
   cmp "$1/best.json" "$2/best.json" || fail "best.json differs between $1 and $2"
   local i m n=0
-  for ((i = 0; i < $3; i++)); do same_run "$1/island-$i" "$2/island-$i"; done
+  for ((i = 0; i < $3; i++)); do same_run "$1/island-$i" "$2/island-$i" ${4:-}; done
   for m in "$1"/checkpoints/manifest-*.json; do
     cmp "$m" "$2/checkpoints/${m##*/}" || fail "${m##*/} differs between $1 and $2"
     n=$((n + 1))

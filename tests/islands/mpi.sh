@@ -13,7 +13,7 @@ export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
 mpi() {  # RANKS ARGS...
   local n=$1
   shift
-  timeout 300 mpirun -np "$n" --oversubscribe "$GNP" "$@"
+  timeout 300 mpirun -np "$n" --oversubscribe --bind-to none "$GNP" "$@"
 }
 
 island_config 12 >cfg.json
@@ -24,7 +24,7 @@ echo "mpirun -np 2 = --islands 2: identical"
 
 mpi 2 run --config cfg.json --threads 1 --out part --quiet --generations 5
 mpi 2 resume part --generations 12 --threads 2 --quiet
-same_islands local part 2
+same_islands local part 2 --final-only
 echo "mpirun resume: identical"
 
 status=0
@@ -36,13 +36,13 @@ echo "wrong rank count: exit 2"
 island_config 60 'c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 3000}}
 c["islands"]["timeout_seconds"] = 10' >slow.json
 "$GNP" run --config slow.json --islands 2 --threads 1 --out ref --quiet
-mpi 2 run --config slow.json --threads 1 --out cut --quiet 2>err.txt &
-pid=$!
+mpirun -np 2 --oversubscribe --bind-to none "$GNP" run --config slow.json --threads 1 --out cut --quiet 2>err.txt &
+pid=$!  # mpirun itself; the ranks are its children
 for _ in $(seq 1 600); do
   [[ -f cut/checkpoints/manifest-000003.json ]] && break
   sleep 0.05
 done
-victim=$(pgrep -P "$pid" | tail -n 1)
+victim=$(pgrep -P "$pid" -x gnp | tail -n 1)
 [[ -n $victim ]] || fail "no rank process found under mpirun $pid"
 start=$SECONDS
 kill -9 "$victim"
