@@ -1,0 +1,104 @@
+#include "control/fuzzy_rl_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/reward.hpp"
+#include "control/rl_fuzzified_controller.hpp"
+#include "control/trainer.hpp"
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "test_util.hpp"
+
+namespace gnp::control {
+namespace {
+
+nlohmann::json learning(const char* id) {
+  return {{"id", id},
+          {"params",
+           {{"mode", "learning"},
+            {"learner", {{"alpha", 0.2}, {"policy", {{"schedule", {{"start", 0.2}}}}}}}}}};
+}
+
+TEST(FuzzyRl, GreedyByDefaultAndLearningOnRequest) {
+  EXPECT_FALSE(test::make("fuzzy-rl")->learns());
+  EXPECT_TRUE(test::make(learning("fuzzy-rl"))->learns());
+  for (const char* id : {"fuzzy-rl", "fuzzy-rl-avoid", "fuzzy-rl-multi", "rl-fuzzified"})
+    EXPECT_NO_THROW(test::make(id)) << id;
+  EXPECT_THROW(test::make(nlohmann::json{{"id", "fuzzy-rl"}, {"params", {{"mode", "online"}}}}),
+               input_error);
+  EXPECT_THROW(
+      test::make(nlohmann::json{{"id", "fuzzy-rl"}, {"params", {{"learner", {{"alpha", 0}}}}}}),
+      input_error);
+}
+
+TEST(FuzzyRl, SteeringIsTheFiringWeightedAction) {
+  auto c = test::make("fuzzy-rl");
+  auto& frl = dynamic_cast<fuzzy_rl_controller&>(*c);
+  c->reset({});
+  // Untrained, every candidate ties; make one candidate per rule greedy: rule i picks i.
+  rl::fuzzy_q_table& t = const_cast<rl::fuzzy_q_table&>(frl.learner().table());
+  for (std::size_t i = 0; i < t.rules(); ++i)
+    t.q(i, i) = 1.0;
+  // 7.5 degrees: ZE (rule 3) and PS (rule 4) fire 0.5 each.
+  const auto cmd = c->act(test::ball_at(7.5, 0.5));
+  EXPECT_DOUBLE_EQ(cmd.steer_deg,
+                   0.5 * frl.actions().steering(3) + 0.5 * frl.actions().steering(4));
+  EXPECT_DOUBLE_EQ(cmd.speed_mps, 0.8);
+}
+
+TEST(FuzzyRl, LearnsOnlineStateRoundTripsAndClonesAreIndependent) {
+  auto c = test::make(learning("fuzzy-rl"));
+  const auto before = c->to_json();
+  const auto reward = reward_registry().create("pursuit", "reward");
+  const sim::world_def world;
+  sim::episode_options opt;
+  opt.steps = 600;
+  sim::episode_runner runner(world, opt);
+  const auto sc = sim::scenario_registry().create("random", "scenario", world);
+  sim::episode_hooks hooks;
+  hooks.reward = reward.get();
+  runner.run(*sc, *c, 3, 0, hooks);
+  const auto after = c->to_json();
+  EXPECT_NE(before.at("table"), after.at("table"));
+
+  auto copy = test::make("fuzzy-rl");
+  copy->from_json(after);
+  EXPECT_EQ(copy->to_json().at("table"), after.at("table"));
+  auto clone = c->clone();
+  runner.run(*sc, *c, 3, 1, hooks);
+  EXPECT_EQ(clone->to_json(), after);  // the clone did not see episode 1
+  EXPECT_NE(c->to_json(), after);
+
+  auto multi = test::make("fuzzy-rl-multi");
+  try {
+    multi->from_json(after);
+    FAIL();
+  } catch (const input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("state.table.rules"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RlFuzzified, QLearningOnTheWinningTermLearnsToTurnTowardsTheBall) {
+  nlohmann::json j = read_json_file(test::source("configs/train/rl-fuzzified.json"));
+  j["steps"] = 40000;
+  j["epsilon"]["steps"] = 30000;
+  const auto r = train(train_config::from_json(j), 2);
+  const auto& q = r.model.at("state").at("q").at("values");
+  ASSERT_EQ(q.size(), 7u);     // one state per ball angle term
+  ASSERT_EQ(q[0].size(), 9u);  // nine steering angles
+  auto c = r.controller->clone();
+  c->reset({});
+  EXPECT_GT(c->act(test::ball_at(120.0, 0.5)).steer_deg, 10.0);         // PL: turn left hard
+  EXPECT_LT(c->act(test::ball_at(-120.0, 0.5)).steer_deg, -10.0);       // NL: turn right hard
+  EXPECT_LE(std::abs(c->act(test::ball_at(2.0, 0.5)).steer_deg), 8.0);  // ZE: nearly straight
+  // The command is one candidate, as the state is crisp.
+  const double s = c->act(test::ball_at(50.0, 0.5)).steer_deg;
+  const auto& a = dynamic_cast<const rl_fuzzified_controller&>(*c).actions().steering_deg;
+  EXPECT_NE(std::find(a.begin(), a.end(), s), a.end());
+}
+
+}  // namespace
+}  // namespace gnp::control

@@ -1,0 +1,125 @@
+#include "control/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "control/model.hpp"
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "test_util.hpp"
+
+namespace gnp::control {
+namespace {
+
+train_config shipped(const std::string& name) {
+  return train_config::from_json(read_json_file(test::source("configs/train/" + name + ".json")));
+}
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    train_config::from_json(j);
+  } catch (const input_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainConfig, ShippedConfigsResolve) {
+  for (const char* n : {"fuzzy-rl", "rl-fuzzified", "fuzzy-rl-avoid", "fuzzy-rl-multi"}) {
+    const auto c = shipped(n);
+    EXPECT_EQ(c.controller.at("params").at("mode"), "learning") << n;
+    EXPECT_EQ(c.resolved.at("controller"), c.controller);
+  }
+}
+
+TEST(TrainConfig, BadFieldsAreNamed) {
+  EXPECT_EQ(error_of({{"alpha", 0}}), "alpha: must be in (0, 1], got 0.0");
+  EXPECT_NE(error_of({{"stepz", 1}}).find("stepz"), std::string::npos);
+  EXPECT_NE(error_of({{"steps", 0}}).find("steps"), std::string::npos);
+  EXPECT_EQ(error_of({{"controller", "flc-pursuit"}}),
+            "controller.id: 'flc-pursuit' is not a learning controller");
+  EXPECT_NE(error_of({{"epsilon", {{"kind", "cosine"}}}}).find("epsilon.kind"), std::string::npos);
+  EXPECT_NE(error_of({{"reward", "nope"}}).find("reward.id"), std::string::npos);
+  EXPECT_NE(error_of({{"controller", {{"id", "fuzzy-rl"}, {"params", {{"partition", "x.fll"}}}}}})
+                .find("controller.params.partition"),
+            std::string::npos);
+}
+
+TEST(Trainer, FuzzyRlLearnsPursuitWellEnough) {
+  const auto r = train(shipped("fuzzy-rl"), 1);
+  EXPECT_EQ(r.steps, 120000u);
+  EXPECT_EQ(r.curve.mean_abs_ball_angle_deg.size(), 120000u / 50u);
+  const auto trained = test::run(*r.controller, "test-set");
+  const auto flc = test::run(*test::make("flc-pursuit"), "test-set");
+  EXPECT_LT(trained.mean_abs_angle_deg, 25.0);
+  EXPECT_GE(10 * trained.balls, 8 * flc.balls);
+  const auto& c = r.model.at("training").at("curve");
+  EXPECT_LT(c.at("last_quarter").at("mean_abs_ball_angle_deg").get<double>(),
+            c.at("first_quarter").at("mean_abs_ball_angle_deg").get<double>());
+}
+
+TEST(Trainer, MultiBehaviourAvoidsWallsAndStillPursues) {
+  const auto multi = train(shipped("fuzzy-rl-multi"), 1);
+  const auto pursuit = train(shipped("fuzzy-rl"), 1);
+  const auto m = test::run(*multi.controller, "near-wall");
+  const auto p = test::run(*pursuit.controller, "near-wall");
+  EXPECT_LE(10 * m.close, 6 * p.close);
+  EXPECT_GE(10 * m.balls, 7 * p.balls);
+  const auto& c = multi.model.at("training").at("curve");
+  EXPECT_LT(c.at("last_quarter").at("close_to_wall_steps").get<double>(),
+            c.at("first_quarter").at("close_to_wall_steps").get<double>());
+}
+
+TEST(TrainerParallel, RunsAreIdenticalAtAnyThreadCount) {
+  nlohmann::json j = read_json_file(test::source("configs/train/fuzzy-rl.json"));
+  j["steps"] = 6000;
+  const auto config = train_config::from_json(j);
+  const auto one = train_runs(config, 3, 1);
+  const auto two = train_runs(config, 3, 2);
+  ASSERT_EQ(one.size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(one[r].seed, 1 + r);
+    EXPECT_EQ(dump_pretty(one[r].model), dump_pretty(two[r].model));
+  }
+  EXPECT_NE(one[0].model.at("state"), one[1].model.at("state"));
+  EXPECT_EQ(one[0].model, train(config, 1).model);
+  const std::string csv = curve_csv(one);
+  EXPECT_EQ(csv, curve_csv(two));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "step,mean_abs_ball_angle_deg_mean,mean_abs_ball_angle_deg_sd,"
+            "mean_abs_ball_angle_deg_min,mean_abs_ball_angle_deg_max,close_to_wall_steps_mean,"
+            "close_to_wall_steps_sd,close_to_wall_steps_min,close_to_wall_steps_max,"
+            "balls_reached_mean,balls_reached_sd,balls_reached_min,balls_reached_max");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6000 / 50);
+}
+
+TEST(Model, LoadsTheTrainedControllerFromAFile) {
+  nlohmann::json j = read_json_file(test::source("configs/train/rl-fuzzified.json"));
+  j["steps"] = 3000;
+  const auto r = train(train_config::from_json(j), 4);
+  const std::string path = ::testing::TempDir() + "/gnp-control-model.json";
+  write_file_atomic(path, dump_pretty(r.model));
+  const auto loaded = load_model(path);
+  EXPECT_EQ(loaded->to_json(), r.controller->to_json());
+  EXPECT_FALSE(loaded->learns());
+  EXPECT_TRUE(load_model(path, "learning")->learns());
+  const auto via_id = test::make(nlohmann::json{{"id", "model"}, {"params", {{"file", path}}}});
+  const auto o = test::ball_at(33.0, 0.4);
+  loaded->reset({});
+  via_id->reset({});
+  EXPECT_EQ(loaded->act(o), via_id->act(o));
+
+  nlohmann::json bad = r.model;
+  bad["format"] = "other";
+  EXPECT_THROW(model_controller(bad, "m.json"), input_error);
+  bad = r.model;
+  bad["state"]["q"]["values"][0].erase(0);
+  try {
+    model_controller(bad, "m.json");
+    FAIL();
+  } catch (const input_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("m.json: state.q", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gnp::control
