@@ -54,9 +54,10 @@ std::string without_timing(const std::filesystem::path& file) {
   return j.dump();
 }
 
-// Every byte of two island runs but the timing objects and timing.csv.
+// Every byte of two island runs but the timing objects and timing.csv (with `final_only`, only
+// the newest checkpoint of each island: a resumed run's older ones hold its shorter stop).
 void expect_same_run(const std::filesystem::path& a, const std::filesystem::path& b,
-                     std::size_t islands) {
+                     std::size_t islands, bool final_only = false) {
   EXPECT_EQ(read_text_file(a / "stats.csv"), read_text_file(b / "stats.csv"));
   EXPECT_EQ(read_text_file(a / "best.json"), read_text_file(b / "best.json"));
   for (const auto& [g, m] : list_manifests(a))
@@ -66,7 +67,7 @@ void expect_same_run(const std::filesystem::path& a, const std::filesystem::path
     EXPECT_EQ(read_text_file(da / "stats.csv"), read_text_file(db / "stats.csv"));
     const auto ca = list_checkpoints(da / "checkpoints"), cb = list_checkpoints(db / "checkpoints");
     ASSERT_EQ(ca.size(), cb.size());
-    for (std::size_t k = 0; k < ca.size(); ++k)
+    for (std::size_t k = final_only ? ca.size() - 1 : 0; k < ca.size(); ++k)
       EXPECT_EQ(without_timing(ca[k].second), without_timing(cb[k].second)) << ca[k].second;
   }
 }
@@ -138,7 +139,7 @@ TEST(IslandsParallel, ResumeEqualsUninterruptedRun) {
   const auto resolved = resolve_config(config(9, islands));
   write_file_atomic(part / "config.json", dump_pretty(resolved));
   ASSERT_EQ(resume_islands_in_process(resolved, request_for(part, 2), 0), 0);
-  expect_same_run(full, part, 3);
+  expect_same_run(full, part, 3, true);
   // Another island count is refused.
   EXPECT_THROW(resume_islands_in_process(resolved, request_for(part, 1), 2), input_error);
 }
