@@ -1,10 +1,7 @@
 #include "sim/episode.hpp"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "core/rng.hpp"
 
 namespace gnp::sim {
@@ -149,16 +146,13 @@ std::vector<episode_metrics> run_episodes(const world_def& world, const episode_
                                           std::uint64_t count, int threads) {
   validate(world, "world");
   std::vector<episode_metrics> out(count);
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, count),
-                      [&](const tbb::blocked_range<std::uint64_t>& range) {
-                        episode_runner runner(world, options);
-                        for (std::uint64_t i = range.begin(); i != range.end(); ++i) {
-                          const controller_ptr ctrl = prototype.clone();
-                          out[i] = runner.run(sc, *ctrl, seed, first + i);
-                        }
-                      });
+  // The framework's executor: a tbb::task_arena of `threads` threads, each slot written by one
+  // task only.
+  gnp::parallel_executor executor(threads);
+  executor.for_each(static_cast<std::size_t>(count), [&](std::size_t i) {
+    episode_runner runner(world, options);
+    const controller_ptr ctrl = prototype.clone();
+    out[i] = runner.run(sc, *ctrl, seed, first + i);
   });
   return out;
 }

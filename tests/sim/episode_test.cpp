@@ -1,7 +1,9 @@
 #include "sim/episode.hpp"
 
+#include <atomic>
 #include <cstring>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -253,14 +255,27 @@ std::vector<episode_metrics> pursue_batch(int threads) {
   const controller_ptr proto = make_controller("pursue");
   const episode_options options = steps(600);
   std::vector<episode_metrics> out(100);
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t i) {
-      episode_runner runner(world, options);
-      const controller_ptr c = proto->clone();
-      out[i] = runner.run(*sc, *c, 2024, i);
+  auto task = [&](std::size_t i) {
+    episode_runner runner(world, options);
+    const controller_ptr c = proto->clone();
+    out[i] = runner.run(*sc, *c, 2024, i);
+  };
+#if defined(__SANITIZE_THREAD__)
+  // The distribution's libtbb is not instrumented, so ThreadSanitizer reports its internals;
+  // plain threads check the simulator's own thread safety instead (as core/parallel.hpp does).
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (std::size_t i = next++; i < out.size(); i = next++)
+        task(i);
     });
-  });
+  for (auto& t : pool)
+    t.join();
+#else
+  tbb::task_arena arena(threads);
+  arena.execute([&] { tbb::parallel_for(std::size_t{0}, out.size(), task); });
+#endif
   return out;
 }
 
