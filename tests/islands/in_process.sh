@@ -23,7 +23,10 @@ expect_bad_input "islands.count: must be >= 1" "$GNP" run --config bad.json --ou
 expect_bad_input "--islands: must be >= 1" "$GNP" run --config cfg.json --islands 0 --out bad4 --quiet
 echo "bad island input: exit 2"
 
-island_config 40 'c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 3000}}' >slow.json
+# Sanitizer builds are several times slower already; a cheaper fitness keeps the test short.
+cost=3000
+[[ ${GNP_TEST_PROFILE:-} == sanitize ]] && cost=500
+island_config 40 "c['problem'] = {'id': 'rastrigin', 'params': {'cost_iterations': $cost}}" >slow.json
 "$GNP" run --config slow.json --islands 2 --threads 1 --out ref --quiet
 "$GNP" run --config slow.json --islands 2 --threads 1 --out cut --quiet 2>err.txt &
 pid=$!
