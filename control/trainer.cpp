@@ -168,22 +168,26 @@ train_result train(const train_config& config, std::uint64_t seed) {
   hooks.reward = reward.get();
   hooks.observer = &recorder;
 
+  // Episodes run until the training steps are spent; with on_reach = end an episode may stop
+  // early, so the count is the steps actually run, and the last episode is cut to fit.
   const std::uint64_t per_episode = config.episode.steps;
-  const std::uint64_t full = config.steps / per_episode;
-  const std::uint64_t rest = config.steps % per_episode;
-  {
-    sim::episode_runner runner(config.world, config.episode);
-    for (std::uint64_t e = 0; e < full; ++e)
-      runner.run(*scenario, *learner, seed, e, hooks);
+  std::uint64_t done = 0;
+  std::uint64_t e = 0;
+  sim::episode_runner runner(config.world, config.episode);
+  while (done < config.steps) {
+    const std::uint64_t left = config.steps - done;
+    if (left >= per_episode) {
+      done += runner.run(*scenario, *learner, seed, e, hooks).steps;
+    } else {
+      sim::episode_options last = config.episode;
+      last.steps = left;
+      sim::episode_runner short_runner(config.world, last);
+      done += short_runner.run(*scenario, *learner, seed, e, hooks).steps;
+    }
+    ++e;
   }
-  if (rest != 0) {
-    sim::episode_options last = config.episode;
-    last.steps = rest;
-    sim::episode_runner runner(config.world, last);
-    runner.run(*scenario, *learner, seed, full, hooks);
-  }
-  out.steps = config.steps;
-  out.episodes = full + (rest != 0 ? 1 : 0);
+  out.steps = done;
+  out.episodes = e;
 
   const json training = {{"config", config.resolved},
                          {"seed", seed},

@@ -16,8 +16,8 @@
 //   scenario        scenario id or {id, params}; default "random"
 //   world           world definition (sim/world.hpp); default the FIRA field
 //   episode         episode options (sim/episode.hpp); default {"steps": 1200}
-//   steps           total training steps (>= 1), split into episodes of episode.steps (the last
-//                   one shorter when it does not divide); default 120000
+//   steps           total training steps (>= 1), run as episodes of episode.steps (fewer when
+//                   an episode ends on a reach; the last one cut to fit); default 120000
 //   seed            run seed (>= 0); default 1
 //   alpha gamma lambda initial_q     learner parameters (rl/learner_params.hpp)
 //   policy          "epsilon_greedy" (default) or "softmax"

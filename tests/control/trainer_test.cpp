@@ -69,6 +69,16 @@ TEST(Trainer, MultiBehaviourAvoidsWallsAndStillPursues) {
             c.at("first_quarter").at("close_to_wall_steps").get<double>());
 }
 
+TEST(Trainer, EpisodesEndingOnAReachStillSpendAllTheSteps) {
+  nlohmann::json j = read_json_file(test::source("configs/train/fuzzy-rl.json"));
+  j["steps"] = 5000;
+  j["episode"] = {{"steps", 1200}, {"on_reach", "end"}};
+  const auto r = train(train_config::from_json(j), 1);
+  EXPECT_EQ(r.steps, 5000u);
+  EXPECT_GT(r.episodes, 5u);  // 5 would be the count without early ends
+  EXPECT_EQ(r.curve.mean_abs_ball_angle_deg.size(), 100u);
+}
+
 TEST(TrainerParallel, RunsAreIdenticalAtAnyThreadCount) {
   nlohmann::json j = read_json_file(test::source("configs/train/fuzzy-rl.json"));
   j["steps"] = 6000;
