@@ -29,6 +29,10 @@ foreach(dir ${test_folders})
   file(GLOB scripts CONFIGURE_DEPENDS ${dir}/*.sh)
   foreach(script ${scripts})
     get_filename_component(name ${script} NAME_WE)
+    # Scenarios of the MPI transport exist only in builds that have it.
+    if(name MATCHES "^mpi" AND NOT GNP_WITH_MPI)
+      continue()
+    endif()
     add_test(NAME Cli.${folder}.${name}
              COMMAND bash ${script} $<TARGET_FILE:gnp> ${PROJECT_SOURCE_DIR})
     set_tests_properties(Cli.${folder}.${name} PROPERTIES TIMEOUT 900)

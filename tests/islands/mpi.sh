@@ -5,8 +5,7 @@
 source "$(dirname "$0")/../cli/lib.bash"
 source "$(dirname "$0")/islands.bash"
 if ! command -v mpirun >/dev/null || ! ldd "$GNP" | grep -q libmpi; then
-  echo "SKIP: this gnp is built without MPI (-DGNP_WITH_MPI=ON) or mpirun is missing"
-  exit 0
+  fail "this gnp is built without MPI (-DGNP_WITH_MPI=ON) or mpirun is missing"
 fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none
