@@ -23,22 +23,25 @@ echo "== format check"
 mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' 2>/dev/null || find . -name '*.[ch]pp' -not -path './build*')
 if ((${#sources[@]})); then clang-format --dry-run --Werror "${sources[@]}"; fi
 
-echo "== release build"
+echo "== release build ($(date +%T))"
 configure build/release -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_BENCH=ON -DGNP_WITH_MPI=ON
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
-echo "== address,undefined build"
-configure build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGNP_BUILD_BENCH=OFF \
-  -DGNP_SANITIZE=address,undefined
+echo "== address,undefined build ($(date +%T))"
+# Sanitizer builds: -O1 with line tables only compiles fast and still gives exact stack traces;
+# assertions stay on.
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+  -DGNP_BUILD_BENCH=OFF)
+configure build/asan "${sanitizer_flags[@]}" -DGNP_SANITIZE=address,undefined
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   GNP_TEST_PROFILE=sanitize ctest --test-dir build/asan --output-on-failure -j "$jobs"
 
-echo "== thread build"
-configure build/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGNP_BUILD_BENCH=OFF -DGNP_SANITIZE=thread
+echo "== thread build ($(date +%T))"
+configure build/tsan "${sanitizer_flags[@]}" -DGNP_SANITIZE=thread
 cmake --build build/tsan -j "$jobs"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
 
-echo "== all test builds passed"
+echo "== all test builds passed ($(date +%T))"
