@@ -11,22 +11,29 @@ std::string checkpoint_file_name(std::uint64_t generation, const std::string& fo
   return buf + format;
 }
 
+std::optional<std::uint64_t> generation_of_file_name(
+    const std::string& file, const std::string& prefix,
+    std::initializer_list<const char*> extensions) {
+  const std::size_t dot = file.rfind('.');
+  if (file.rfind(prefix, 0) != 0 || dot == std::string::npos || dot < prefix.size() + 6)
+    return std::nullopt;
+  const std::string digits = file.substr(prefix.size(), dot - prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const std::string ext = file.substr(dot + 1);
+  for (const char* e : extensions)
+    if (ext == e) return std::stoull(digits);
+  return std::nullopt;
+}
+
 std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
     const std::filesystem::path& dir) {
   std::vector<std::pair<std::uint64_t, std::filesystem::path>> out;
   if (!std::filesystem::is_directory(dir)) return out;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (!entry.is_regular_file()) continue;
-    // gen-NNNNNN.json or gen-NNNNNN.cbor, six digits or more.
-    const std::string file = entry.path().filename().string();
-    const std::size_t dot = file.rfind('.');
-    if (file.rfind("gen-", 0) != 0 || dot == std::string::npos || dot < 10) continue;
-    const std::string ext = file.substr(dot + 1);
-    const std::string digits = file.substr(4, dot - 4);
-    if ((ext != "json" && ext != "cbor") ||
-        digits.find_first_not_of("0123456789") != std::string::npos)
-      continue;
-    out.emplace_back(std::stoull(digits), entry.path());
+    const auto gen =
+        generation_of_file_name(entry.path().filename().string(), "gen-", {"json", "cbor"});
+    if (gen) out.emplace_back(*gen, entry.path());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -40,7 +47,8 @@ void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t g
     const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(doc);
     write_file_atomic(file, std::string(bytes.begin(), bytes.end()));
   } else {
-    write_file_atomic(file, dump_pretty(doc));
+    // Compact: a population of graphs pretty-printed is several times larger and slower.
+    write_file_atomic(file, doc.dump() + "\n");
   }
   // Retention runs only after the new file is safely in place, so the folder always holds a
   // valid checkpoint.

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,12 @@ struct checkpoint_policy {
 
 /// `gen-000042.json`
 std::string checkpoint_file_name(std::uint64_t generation, const std::string& format);
+
+/// The generation in a file name `<prefix>NNNNNN.<ext>` (six digits or more, ext one of
+/// `extensions`), or nothing when the name has another form.
+std::optional<std::uint64_t> generation_of_file_name(const std::string& file,
+                                                     const std::string& prefix,
+                                                     std::initializer_list<const char*> extensions);
 
 /// Checkpoint files in `dir` as (generation, path), oldest first; ignores other files.
 std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(

@@ -1,14 +1,15 @@
-// `gnp eval --controller ID [--scenario ID] [--episodes N] [--steps N] [--seed S]
-//           [--trace FILE] [--json] [--world FILE] [--on-reach respawn|end] [--threads N]`
+// `gnp eval --controller ID | --model FILE [--online] [--scenario ID] [--episodes N] [--steps N]
+//           [--seed S] [--trace FILE] [--json] [--world FILE] [--on-reach respawn|end]
+//           [--threads N]`
+// `gnp eval RUN [--top K] [--scenario ID] [--episodes N] [--online] [--json] [--threads N]`
 //
 // Evaluates a controller over a batch of episodes and reports the metrics averaged over them
 // (see sim/metrics.hpp for the definitions). The default scenario is the held-out `test-set`,
-// one episode per start.
+// one episode per start. With a run directory, the K fittest individuals of its newest
+// checkpoint are tested on the same episodes (fitness/run_evaluation.hpp).
 //
-// The file is laid out in three steps, so new controller sources slot in without touching the
-// rest: `resolve_controller` (where the controller comes from: today a registered id; a RUN
-// directory or a --model file add their branch there), `evaluate` (runs the batch) and
-// `report` (prints it).
+// The controller path is laid out in three steps: `resolve_controller` (a registered id or a
+// trained model file), `evaluate` (runs the batch) and `report` (prints it).
 
 #include <cmath>
 #include <cstdio>
@@ -17,8 +18,10 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "control/model.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
+#include "fitness/run_evaluation.hpp"
 #include "sim/controller.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
@@ -27,7 +30,11 @@ namespace gnp::cli {
 namespace {
 
 struct eval_options {
+  std::string run;
   std::string controller;
+  std::string model;
+  long long top = 5;
+  bool online = false;
   std::string scenario = "test-set";
   std::string world;
   std::string trace;
@@ -55,8 +62,16 @@ struct controller_source {
 };
 
 controller_source resolve_controller(const eval_options& o) {
+  if (!o.model.empty()) {
+    if (!o.controller.empty())
+      throw input_error("--model", "give either --model or --controller, not both");
+    return {{{"model", o.model}, {"online", o.online}},
+            control::load_model(o.model, o.online ? "learning" : "")};
+  }
   if (o.controller.empty())
-    throw input_error("--controller", "is required (a registered controller id)");
+    throw input_error("--controller",
+                      "is required (a registered controller id), or give --model "
+                      "FILE or a run directory");
   const nlohmann::json spec =
       sim::controller_registry().resolve(plugin_spec(o.controller, "--controller"), "--controller");
   return {spec, sim::controller_registry().create(spec, "--controller")};
@@ -153,7 +168,49 @@ void report(const controller_source& src, const eval_batch& b, const eval_option
   if (!o.trace.empty()) std::cout << "trace written to " << o.trace << "\n";
 }
 
+int run_top_k(const eval_options& o) {
+  if (!o.controller.empty() || !o.model.empty())
+    throw input_error("RUN",
+                      "a run directory is evaluated on its own, without --controller/--model");
+  if (o.top < 1) throw input_error("--top", "must be >= 1, got " + std::to_string(o.top));
+  if (o.episodes < 0)
+    throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
+  fitness::top_k_options opts;
+  opts.k = static_cast<std::size_t>(o.top);
+  opts.scenario = plugin_spec(o.scenario, "--scenario");
+  if (o.episodes > 0) opts.episodes = static_cast<std::size_t>(o.episodes);
+  opts.online = o.online;
+  opts.threads = o.threads;
+  const fitness::top_k_result r = fitness::evaluate_top_k(o.run, opts);
+  const nlohmann::json j = r.to_json();
+  if (o.json) {
+    std::cout << dump_pretty(j);
+    return exit_ok;
+  }
+  std::cout << "run " << o.run << ", checkpoint " << r.checkpoint.filename().string()
+            << " (generation " << r.generation << "), scenario " << r.scenario.dump() << ", "
+            << r.episodes << " episodes" << (o.online ? ", learning online" : "") << "\n";
+  std::printf("  %4s %14s %12s %12s %10s %12s %12s %12s\n", "rank", "id", "train fit", "test fit",
+              "balls", "mean|angle|", "close steps", "wall hits");
+  for (const auto& row : j.at("rows")) {
+    const auto& m = row.at("metrics");
+    auto num = [&](const char* key) {
+      return m.contains(key) && m.at(key).is_number() ? m.at(key).get<double>() : NAN;
+    };
+    std::printf(
+        "  %4d %14llu %12.5g %12.5g %10.2f %12.2f %12.1f %12.2f\n", row.at("rank").get<int>(),
+        row.at("id").get<unsigned long long>(),
+        row.at("training_fitness").is_number() ? row.at("training_fitness").get<double>() : NAN,
+        row.at("test_fitness").is_number() ? row.at("test_fitness").get<double>() : NAN,
+        num("balls_reached"), num("mean_abs_ball_angle_deg"), num("close_to_wall_steps"),
+        num("wall_contacts"));
+  }
+  std::cout << "(per-episode means)\n";
+  return exit_ok;
+}
+
 int run_eval(const eval_options& o) {
+  if (!o.run.empty()) return run_top_k(o);
   const controller_source src = resolve_controller(o);
   const eval_batch batch = resolve_batch(o);
   report(src, batch, o, evaluate(*src.controller, batch, o));
@@ -164,8 +221,13 @@ int run_eval(const eval_options& o) {
   add_command({"eval", "Evaluate a controller over episodes and report averaged metrics", 45,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<eval_options>();
+                 app.add_option("run", o->run, "a run directory: test its top individuals");
+                 app.add_option("--top", o->top, "with a run directory: how many (default 5)");
                  app.add_option("--controller", o->controller,
                                 "controller id or {\"id\":..., \"params\":{...}}");
+                 app.add_option("--model", o->model, "a trained model file (gnp train --out)");
+                 app.add_flag("--online", o->online,
+                              "keep learning during the test (models, GNP-RL individuals)");
                  app.add_option("--scenario", o->scenario, "scenario id (default test-set)");
                  app.add_option("--episodes", o->episodes,
                                 "episodes (default: one per test-set start, else 20)");

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <fstream>
 #include <ostream>
-#include <regex>
 #include <sstream>
 
 #include "core/checkpoint.hpp"
@@ -29,12 +28,11 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_manifests(
   std::vector<std::pair<std::uint64_t, std::filesystem::path>> out;
   const auto dir = run / "checkpoints";
   if (!std::filesystem::is_directory(dir)) return out;
-  static const std::regex name(R"(manifest-(\d{6,})\.json)");
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string file = entry.path().filename().string();
-    if (entry.is_regular_file() && std::regex_match(file, m, name))
-      out.emplace_back(std::stoull(m[1].str()), entry.path());
+    if (!entry.is_regular_file()) continue;
+    const auto gen =
+        generation_of_file_name(entry.path().filename().string(), "manifest-", {"json"});
+    if (gen) out.emplace_back(*gen, entry.path());
   }
   std::sort(out.begin(), out.end());
   return out;
