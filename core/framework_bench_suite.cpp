@@ -16,6 +16,7 @@
 #include "core/experiment.hpp"
 #include "core/genomes/real_vector.hpp"
 #include "core/json_io.hpp"
+#include "core/parallel.hpp"
 #include "core/problems/benchmark_functions.hpp"
 
 namespace gnp {
@@ -130,7 +131,8 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
   nlohmann::json scaling = nlohmann::json::array();
   double base = 0;
   table << "\nEvaluation scaling (population " << population
-        << ", synthetic fitness ~100 us, median evaluate time per generation):\n"
+        << ", synthetic fitness ~100 us, whole engine with checkpoints written in the "
+           "background, median evaluate time per generation):\n"
         << "  threads   evals/s    speedup  efficiency  framework share of generation\n";
   for (const int t : threads) {
     std::vector<double> eval_s, total_s;
@@ -157,6 +159,39 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
   }
   out["scaling"] = scaling;
   out["synthetic_fitness_iterations"] = iterations;
+
+  // 3. The parallel evaluator alone: the same 300 evaluations with no checkpoint writer
+  // competing for the cores, which is how evaluation itself scales.
+  const benchmark_function_problem cpu(benchmark_function::rastrigin, 30,
+                                       static_cast<int>(iterations));
+  nlohmann::json evaluator = nlohmann::json::array();
+  double base_alone = 0;
+  table << "\nParallel evaluator alone (" << population
+        << " evaluations of ~100 us, median of repeats):\n"
+        << "  threads   evals/s    speedup  efficiency\n";
+  for (const int t : threads) {
+    parallel_executor ex(t);
+    std::vector<real_vector> genomes(static_cast<std::size_t>(population),
+                                     real_vector{std::vector<double>(30, 0.5)});
+    std::vector<double> seconds;
+    for (int rep = 0; rep < (o.quick ? 2 : 3 * o.repetitions); ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ex.for_each(genomes.size(), [&](std::size_t i) { cpu.evaluate(genomes[i], {}); });
+      seconds.push_back(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    const double rate = population / median(seconds);
+    if (base_alone == 0) base_alone = rate / t;
+    const double speedup = rate / (base_alone * threads.front());
+    evaluator.push_back({{"threads", t},
+                         {"evaluations_per_s", rate},
+                         {"speedup", speedup},
+                         {"efficiency", speedup / t * threads.front()}});
+    table << "  " << std::setw(7) << t << std::setw(11) << std::setprecision(0) << rate
+          << std::setw(10) << std::setprecision(2) << speedup << std::setw(11)
+          << speedup / t * threads.front() << "\n";
+  }
+  out["evaluator_scaling"] = evaluator;
   return out;
 }
 
