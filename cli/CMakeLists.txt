@@ -1,7 +1,8 @@
-# The default experiment of `gnp run` is compiled in, so a fresh binary runs it with no files.
+# The default experiment of `gnp run` is compiled in, so a fresh binary runs it with no files:
+# the flagship config once it exists, until then GNP-RL ball pursuit on the simulator.
 set(GNP_DEFAULT_CONFIG configs/gnp-frl.json)
 if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG})
-  set(GNP_DEFAULT_CONFIG configs/rastrigin.json)
+  set(GNP_DEFAULT_CONFIG configs/gnp-rl-pursuit.json)
 endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG})
 file(READ ${PROJECT_SOURCE_DIR}/${GNP_DEFAULT_CONFIG} GNP_DEFAULT_CONFIG_TEXT)
