@@ -1,11 +1,18 @@
 #include "core/bench_suite.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include <oneapi/tbb/version.h>
+
+#include "core/experiment.hpp"
+#include "core/json_io.hpp"
 
 namespace gnp {
 
@@ -53,6 +60,41 @@ nlohmann::json machine_info() {
                        std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                        std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   return j;
+}
+
+std::vector<std::map<std::string, double>> run_timed_experiment(const nlohmann::json& config,
+                                                                int threads,
+                                                                const std::string& label) {
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("gnp-bench-" + label + "-" + std::to_string(::getpid()) + "-" + std::to_string(threads));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "checkpoints");
+  const auto resolved = resolve_config(config);
+  write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  run_request req;
+  req.settings.dir = dir;
+  req.settings.quiet = true;
+  req.threads = threads;
+  make_experiment(resolved)->run(req);
+  std::ifstream in(dir / "timing.csv");
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string cell; std::getline(hs, cell, ',');)
+    names.push_back(cell);
+  std::vector<std::map<std::string, double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    std::size_t k = 0;
+    for (std::string cell; std::getline(ls, cell, ','); ++k)
+      row[names.at(k)] = std::stod(cell);
+    rows.push_back(std::move(row));
+  }
+  std::filesystem::remove_all(dir);
+  return rows;
 }
 
 double median(std::vector<double> sample) {

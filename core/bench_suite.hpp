@@ -4,6 +4,7 @@
 // `machine_info()` so results are kept as data with the machine they came from.
 
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ const std::vector<bench_suite>& bench_suites();
 
 /// CPU model, core count, compiler, build type and library versions.
 nlohmann::json machine_info();
+
+/// Runs an experiment config (resolved or not) with the engine in a fresh temporary run
+/// directory, removed afterwards, and returns its timing.csv: one map of column name to value
+/// per generation, in order. `label` keeps concurrent runs' directories apart.
+std::vector<std::map<std::string, double>> run_timed_experiment(const nlohmann::json& config,
+                                                                int threads,
+                                                                const std::string& label);
 
 /// Median of a non-empty sample (the sample is copied).
 double median(std::vector<double> sample);

@@ -46,35 +46,7 @@ nlohmann::json bench_config(int generations) {
 }
 
 std::vector<std::map<std::string, double>> timed_run(const nlohmann::json& raw, int threads) {
-  const auto dir =
-      std::filesystem::temp_directory_path() /
-      ("gnp-bench-evolution-" + std::to_string(::getpid()) + "-" + std::to_string(threads));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir / "checkpoints");
-  const auto resolved = resolve_config(raw);
-  write_file_atomic(dir / "config.json", dump_pretty(resolved));
-  run_request req;
-  req.settings.dir = dir;
-  req.settings.quiet = true;
-  req.threads = threads;
-  make_experiment(resolved)->run(req);
-  std::ifstream in(dir / "timing.csv");
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string cell; std::getline(hs, cell, ',');)
-    names.push_back(cell);
-  std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t k = 0;
-    for (std::string cell; std::getline(ls, cell, ','); ++k)
-      row[names.at(k)] = std::stod(cell);
-    rows.push_back(std::move(row));
-  }
-  std::filesystem::remove_all(dir);
+  auto rows = run_timed_experiment(raw, threads, "evolution");
   // The first generation has no variation stages and warms caches up; the last stops after
   // its checkpoint.
   if (rows.size() > 2) {
