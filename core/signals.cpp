@@ -1,14 +1,18 @@
 #include "core/signals.hpp"
 
+#include <atomic>
 #include <csignal>
 
 namespace gnp {
 
 namespace {
-volatile std::sig_atomic_t g_stop_signal = 0;
+// Read by every island and evaluation thread, written by the handler: a lock-free atomic is
+// both async-signal-safe and free of data races, which volatile sig_atomic_t is not.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
 
 extern "C" void on_stop_signal(int sig) {
-  g_stop_signal = sig;
+  g_stop_signal.store(sig);
   // Restore the default so that a second signal terminates at once.
   std::signal(sig, SIG_DFL);
 }
