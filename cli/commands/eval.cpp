@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/flag_values.hpp"
 #include "control/model.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
@@ -46,15 +47,6 @@ struct eval_options {
   bool json = false;
 };
 
-nlohmann::json plugin_spec(const std::string& text, const std::string& flag) {
-  if (text.empty() || text.front() != '{') return text;
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw input_error(flag, std::string("not a plug-in id or valid JSON: ") + e.what());
-  }
-}
-
 /// The controller to evaluate and how to describe it in the report.
 struct controller_source {
   nlohmann::json description;
@@ -73,7 +65,7 @@ controller_source resolve_controller(const eval_options& o) {
                       "is required (a registered controller id), or give --model "
                       "FILE or a run directory");
   const nlohmann::json spec =
-      sim::controller_registry().resolve(plugin_spec(o.controller, "--controller"), "--controller");
+      sim::controller_registry().resolve(plugin_flag(o.controller, "--controller"), "--controller");
   return {spec, sim::controller_registry().create(spec, "--controller")};
 }
 
@@ -92,17 +84,11 @@ eval_batch resolve_batch(const eval_options& o) {
   if (o.threads < 0)
     throw input_error("--threads", "must be >= 0, got " + std::to_string(o.threads));
   eval_batch b;
-  if (!o.world.empty()) {
-    try {
-      b.world = sim::world_def_from_json(read_json_file(o.world), "world");
-    } catch (const input_error& e) {
-      throw input_error(o.world, e.what());
-    }
-  }
+  b.world = world_flag(o.world);
   b.options.steps = static_cast<std::uint64_t>(o.steps);
   b.options.on_reach = o.on_reach == "end" ? sim::reach_action::end : sim::reach_action::respawn;
   b.scenario_spec =
-      sim::scenario_registry().resolve(plugin_spec(o.scenario, "--scenario"), "--scenario");
+      sim::scenario_registry().resolve(plugin_flag(o.scenario, "--scenario"), "--scenario");
   b.scenario = sim::scenario_registry().create(b.scenario_spec, "--scenario", b.world);
   b.episodes = o.episodes > 0                      ? static_cast<std::uint64_t>(o.episodes)
                : b.scenario->distinct_starts() > 0 ? b.scenario->distinct_starts()
@@ -177,7 +163,7 @@ int run_top_k(const eval_options& o) {
     throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
   fitness::top_k_options opts;
   opts.k = static_cast<std::size_t>(o.top);
-  opts.scenario = plugin_spec(o.scenario, "--scenario");
+  opts.scenario = plugin_flag(o.scenario, "--scenario");
   if (o.episodes > 0) opts.episodes = static_cast<std::size_t>(o.episodes);
   opts.online = o.online;
   opts.threads = o.threads;

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "cli/flag_values.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "sim/controller.hpp"
@@ -36,16 +37,6 @@ struct sim_options {
   int threads = 0;
   bool json = false;
 };
-
-// An id, or a JSON plug-in reference when the text starts with '{'.
-nlohmann::json plugin_spec(const std::string& text, const std::string& flag) {
-  if (text.empty() || text.front() != '{') return text;
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw input_error(flag, std::string("not a plug-in id or valid JSON: ") + e.what());
-  }
-}
 
 std::string format_number(double x, const char* fmt) {
   if (!std::isfinite(x)) return "-";
@@ -82,19 +73,13 @@ int run_sim(const sim_options& o) {
   if (o.scenario.empty() == o.start.empty())
     throw input_error("--scenario", "give exactly one of --scenario ID and --start FILE");
 
-  const sim::world_def world = o.world.empty() ? sim::world_def{} : [&] {
-    try {
-      return sim::world_def_from_json(read_json_file(o.world), "world");
-    } catch (const input_error& e) {
-      throw input_error(o.world, e.what());
-    }
-  }();
+  const sim::world_def world = world_flag(o.world);
   sim::episode_options options;
   options.steps = static_cast<std::uint64_t>(o.steps);
   options.on_reach = o.on_reach == "end" ? sim::reach_action::end : sim::reach_action::respawn;
 
   const nlohmann::json controller_spec =
-      sim::controller_registry().resolve(plugin_spec(o.controller, "--controller"), "--controller");
+      sim::controller_registry().resolve(plugin_flag(o.controller, "--controller"), "--controller");
   const sim::controller_ptr controller =
       sim::controller_registry().create(controller_spec, "--controller");
   nlohmann::json scenario_spec;
@@ -105,7 +90,7 @@ int run_sim(const sim_options& o) {
     scenario_spec = {{"id", "fixed"}, {"params", {{"start", sim::to_json(start)}}}};
   } else {
     scenario_spec =
-        sim::scenario_registry().resolve(plugin_spec(o.scenario, "--scenario"), "--scenario");
+        sim::scenario_registry().resolve(plugin_flag(o.scenario, "--scenario"), "--scenario");
     scenario = sim::scenario_registry().create(scenario_spec, "--scenario", world);
   }
 

@@ -1,0 +1,26 @@
+#include "cli/flag_values.hpp"
+
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+
+namespace gnp::cli {
+
+nlohmann::json plugin_flag(const std::string& text, const std::string& flag) {
+  if (text.empty() || text.front() != '{') return text;
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw input_error(flag, std::string("not a plug-in id or valid JSON: ") + e.what());
+  }
+}
+
+sim::world_def world_flag(const std::string& file) {
+  if (file.empty()) return sim::world_def{};
+  try {
+    return sim::world_def_from_json(read_json_file(file), "world");
+  } catch (const input_error& e) {
+    throw input_error(file, e.what());
+  }
+}
+
+}  // namespace gnp::cli
