@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/after_run.hpp"
 #include "core/error.hpp"
 #include "core/islands/island_config.hpp"
 #include "core/schema.hpp"
@@ -33,6 +34,8 @@ const schema& top_schema() {
     t.any("stop", nullptr, "stop criteria (not part of the experiment's identity)");
     t.any("checkpoint", nullptr, "checkpoint retention and encoding");
     t.any("islands", nullptr, "island model settings (optional)");
+    t.any("after_run", nlohmann::json::array(),
+          "steps run once the run has finished: [{id, params}, ...] (not part of the identity)");
     return t;
   }();
   return s;
@@ -79,6 +82,10 @@ nlohmann::json resolve_common_fields(const nlohmann::json& config) {
   out["checkpoint"] = checkpoint_schema().resolve(out.at("checkpoint"), "checkpoint");
   if (out.at("genome").is_null()) throw input_error("genome", "is required");
   if (out.at("problem").is_null()) throw input_error("problem", "is required");
+  const auto& after = out.at("after_run");
+  if (!after.is_array()) throw input_error("after_run", "must be an array of steps");
+  for (std::size_t i = 0; i < after.size(); ++i)
+    out["after_run"][i] = after_run_registry().resolve(after[i], join_path("after_run", i));
   if (out.at("islands").is_null())
     out.erase("islands");
   else
@@ -107,9 +114,17 @@ std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved) {
   return experiment_kinds().at(id)->create(resolved);
 }
 
+void run_after_run_steps(const after_run_context& ctx) {
+  if (!ctx.config.contains("after_run")) return;
+  const auto& steps = ctx.config.at("after_run");
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    after_run_registry().create(steps[i], join_path("after_run", i))->run(ctx);
+}
+
 std::string config_identity_hash(const nlohmann::json& resolved) {
   nlohmann::json identity = resolved;
   identity.erase("stop");
+  identity.erase("after_run");
   // How long islands wait for each other is a property of the machine, not of the experiment.
   if (identity.contains("islands")) identity["islands"].erase("timeout_seconds");
   return sha256_hex(identity.dump());

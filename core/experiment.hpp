@@ -16,7 +16,8 @@
 //   checkpoint       {keep_last, keep_every, format}
 //   islands          optional: the island model (core/islands/island_config.hpp); a pipeline
 //                    of a config with islands gets a `migrate` stage before `checkpoint`
-// The SHA-256 of everything but `stop` (and `islands.timeout_seconds`) identifies the
+//   after_run        [{id, params}, ...]: steps run once the run has finished (after_run.hpp)
+// The SHA-256 of everything but `stop`, `after_run` (and `islands.timeout_seconds`) identifies the
 // experiment: a run may be resumed with more generations or another budget, never with another
 // experiment.
 
@@ -77,7 +78,7 @@ void add_experiment_kind(const std::string& genome_id, const experiment_kind* ki
 nlohmann::json resolve_config(const nlohmann::json& config);
 std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved);
 
-/// SHA-256 of the config's identity: the resolved config less `stop`.
+/// SHA-256 of the config's identity: the resolved config less `stop` and `after_run`.
 std::string config_identity_hash(const nlohmann::json& resolved);
 
 /// Resolves the kind-independent fields (seed, population_size, stop, checkpoint, description)

@@ -207,7 +207,10 @@ mutation_rates rates_from(const nlohmann::json& p) {
            single_gene_move::kind::function);
   add_move("single_gene", "Hill-climbing move: one connection, function or param changed.",
            single_gene_move::kind::any);
-  register_standard_stages<G>();
+  add_move("single_connection_or_function",
+           "Hill-climbing move: one connection redirected or one sub-node's function changed.",
+           single_gene_move::kind::structure);
+  register_standard_stages<G>(nlohmann::json{{"id", "single_connection_or_function"}});
   static const basic_experiment_kind<G> kind(default_pipeline());
   add_experiment_kind("gnp", &kind);
   return true;

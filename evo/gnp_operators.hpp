@@ -59,7 +59,8 @@ class gnp_mutation final : public mutation<gnp_genome> {
 /// The hill-climbing neighbour moves: exactly one gene changes (when the genome has one that can).
 class single_gene_move final : public mutation<gnp_genome> {
  public:
-  enum class kind { connection, function, any };
+  /// structure: a connection or a function; any: also a param.
+  enum class kind { connection, function, structure, any };
   single_gene_move(const gnp_space& space, kind k, double param_sd)
       : m_space(space), m_kind(k), m_param_sd(param_sd) {}
   void apply(gnp_genome& g, rng& r) const override;

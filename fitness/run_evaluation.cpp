@@ -1,5 +1,6 @@
 #include "fitness/run_evaluation.hpp"
 
+#include "control/model_cache.hpp"
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/experiment.hpp"
@@ -34,13 +35,15 @@ soccer_experiment load_run_experiment(const std::filesystem::path& run_dir) {
   const auto file = run_dir / "config.json";
   if (!std::filesystem::exists(file))
     throw input_error(run_dir.string(), "not a run directory (no config.json)");
+  // Trained node models come from the run's own cache, as when the run made them.
+  control::set_model_cache_directory(run_dir / "models");
   return load_soccer_experiment(read_json_file(file), file.string());
 }
 
-top_k_result evaluate_top_k(const std::filesystem::path& run_dir, const top_k_options& o) {
-  soccer_experiment x = load_run_experiment(run_dir);
+run_population load_newest_population(const soccer_experiment& x,
+                                      const std::filesystem::path& run_dir) {
   const std::string hash = config_identity_hash(x.config);
-  top_k_result out;
+  run_population out;
   nlohmann::json doc;
   const auto candidates = list_checkpoints(run_dir / "checkpoints");
   for (auto it = candidates.rbegin(); it != candidates.rend() && doc.is_null(); ++it) {
@@ -53,13 +56,23 @@ top_k_result evaluate_top_k(const std::filesystem::path& run_dir, const top_k_op
   }
   if (doc.is_null()) throw input_error((run_dir / "checkpoints").string(), "no valid checkpoint");
   out.generation = doc.at("generation").get<std::uint64_t>();
-  population<evo::gnp_genome> pop;
   try {
     for (const auto& j : doc.at("population"))
-      pop.push_back(j.get<individual<evo::gnp_genome>>());
+      out.pop.push_back(j.get<individual<evo::gnp_genome>>());
   } catch (const input_error& e) {
     throw e.nested(out.checkpoint.string() + ": population");
   }
+  out.order = ranking(out.pop);
+  return out;
+}
+
+top_k_result evaluate_top_k(const std::filesystem::path& run_dir, const top_k_options& o) {
+  soccer_experiment x = load_run_experiment(run_dir);
+  top_k_result out;
+  const run_population loaded = load_newest_population(x, run_dir);
+  out.checkpoint = loaded.checkpoint;
+  out.generation = loaded.generation;
+  const auto& pop = loaded.pop;
   const auto world = x.soccer->world();
   out.scenario = sim::scenario_registry().resolve(o.scenario, "--scenario");
   const sim::scenario_ptr sc = sim::scenario_registry().create(out.scenario, "--scenario", world);
@@ -67,7 +80,7 @@ top_k_result evaluate_top_k(const std::filesystem::path& run_dir, const top_k_op
       o.episodes.value_or(sc->distinct_starts() > 0 ? sc->distinct_starts() : x.soccer->episodes());
   if (out.episodes == 0) throw input_error("--episodes", "must be >= 1");
   out.objective_names = x.soccer->objective_names();
-  const auto order = ranking(pop);
+  const auto& order = loaded.order;
   const std::size_t k = std::min(o.k, pop.size());
   out.rows.resize(k);
   const std::uint64_t seed = x.config.at("seed").get<std::uint64_t>();

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/individual.hpp"
+#include "core/population.hpp"
 #include "evo/gnp_space.hpp"
 #include "fitness/soccer_problem.hpp"
 
@@ -29,8 +30,18 @@ struct soccer_experiment {
 /// From a config (resolved or not); `where` (a file) prefixes errors. Throws input_error when the
 /// config is not a `gnp` experiment on the `soccer` problem.
 soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where);
-/// From RUN/config.json.
+/// From RUN/config.json, with RUN/models as the cache of trained node models.
 soccer_experiment load_run_experiment(const std::filesystem::path& run_dir);
+
+/// The population of a run's newest valid checkpoint (older ones are tried when it is unreadable).
+struct run_population {
+  std::filesystem::path checkpoint;
+  std::uint64_t generation = 0;
+  population<evo::gnp_genome> pop;
+  std::vector<std::size_t> order;  ///< slots, fittest first
+};
+run_population load_newest_population(const soccer_experiment& x,
+                                      const std::filesystem::path& run_dir);
 
 struct top_k_options {
   std::size_t k = 5;

@@ -85,18 +85,31 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   if (o.epsilon) rl.epsilon = *o.epsilon;
   evo::gnp_program program(m_space, genome, rl);
   program.set_stream_key(ctx.stream(tag("soccer.program")).next());
+  soccer_run out = run_episodes_of(program, ctx, o);
+  if (rl.learning) program.write_back(genome);
+  out.node_visits = program.node_visits();
+  out.sub_visits = program.sub_visits();
+  out.guard_trips = program.guard_trips();
+  return out;
+}
+
+soccer_run soccer_problem::run_controller(sim::controller& controller, const eval_context& ctx,
+                                          const soccer_run_options& o) const {
+  return run_episodes_of(controller, ctx, o);
+}
+
+soccer_run soccer_problem::run_episodes_of(sim::controller& controller, const eval_context& ctx,
+                                           const soccer_run_options& o) const {
   sim::episode_runner runner(m_world, m_episode);
   const sim::scenario& sc = o.scenario != nullptr ? *o.scenario : *m_scenario;
   const std::uint64_t episode_seed = ctx.shared_stream(tag("soccer.episodes")).next();
   const std::size_t count = o.episodes.value_or(m_episodes);
-
   fitness_function_ptr fit = m_fitness->clone();
   step_reward_ptr reward = m_reward ? m_reward->clone() : nullptr;
   scoring_observer observer(*fit);
   sim::episode_hooks hooks;
   hooks.observer = &observer;
   hooks.reward = reward.get();
-
   soccer_run out;
   out.episodes.reserve(count);
   out.scores.reserve(count);
@@ -107,7 +120,7 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   for (std::size_t e = 0; e < count; ++e) {
     fit->begin();
     if (reward) reward->begin();
-    out.episodes.push_back(runner.run(sc, program, episode_seed, e, hooks));
+    out.episodes.push_back(runner.run(sc, controller, episode_seed, e, hooks));
     episode_score s = fit->finish();
     if (!std::isfinite(s.score))
       throw std::runtime_error("fitness function returned a non-finite score");
@@ -124,10 +137,6 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   for (std::size_t k = 0; k < n_obj; ++k)
     out.result.objectives[k] = defined[k] > 0 ? sums[k] / static_cast<double>(defined[k])
                                               : std::numeric_limits<double>::quiet_NaN();
-  if (rl.learning) program.write_back(genome);
-  out.node_visits = program.node_visits();
-  out.sub_visits = program.sub_visits();
-  out.guard_trips = program.guard_trips();
   return out;
 }
 

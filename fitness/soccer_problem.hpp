@@ -68,6 +68,11 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   soccer_run run(evo::gnp_genome& genome, const eval_context& ctx,
                  const soccer_run_options& options = {}) const;
 
+  /// The same episodes and scoring for any controller (a reference to compare against): with
+  /// the same `ctx` generation and seed, it meets the starts an individual meets.
+  soccer_run run_controller(sim::controller& controller, const eval_context& ctx,
+                            const soccer_run_options& options = {}) const;
+
   const sim::world_def& world() const noexcept { return m_world; }
   const sim::episode_options& episode() const noexcept { return m_episode; }
   std::size_t episodes() const noexcept { return m_episodes; }
@@ -78,6 +83,9 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   static const schema& param_schema();
 
  private:
+  soccer_run run_episodes_of(sim::controller& controller, const eval_context& ctx,
+                             const soccer_run_options& options) const;
+
   const evo::gnp_space& m_space;
   sim::world_def m_world;
   sim::episode_options m_episode;

@@ -6,6 +6,8 @@
 
 #include "cli/command.hpp"
 #include "cli/run_support.hpp"
+#include "control/model_cache.hpp"
+#include "core/after_run.hpp"
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/experiment.hpp"
@@ -58,7 +60,18 @@ std::string mpi_resume_command(const std::filesystem::path& dir, std::size_t ran
   return "mpirun -np " + std::to_string(ranks) + " gnp resume " + dir.string();
 }
 
+// The after-run steps (tests of the best) follow a run that a stop criterion ended.
+int finish_run(int status, const nlohmann::json& resolved, const run_request& request) {
+  if (status != 0 || resolved.contains("islands")) return status;
+  run_after_run_steps(
+      {request.settings.dir, resolved, request.threads, request.settings.quiet, std::cout});
+  return status;
+}
+
 int run(const run_options& o) {
+  // Node models named by the config are trained while it is resolved, before the run directory
+  // exists; they are saved into it once it does.
+  control::set_model_log(o.quiet ? nullptr : &std::cerr);
   nlohmann::json raw = load_config(o.config);
   const std::string where = o.config.empty() ? embedded_default_config_name() : o.config;
   if (!raw.is_object()) throw input_error(where, "a config must be a JSON object");
@@ -100,6 +113,7 @@ int run(const run_options& o) {
         try {
           prepare_run_directory(dir);
           write_file_atomic(dir / "config.json", dump_pretty(resolved));
+          control::save_models(dir / "models");
           if (!o.quiet)
             std::cerr << "gnp: run directory " << dir.string() << " (" << count << " islands on "
                       << count << " MPI ranks)\n";
@@ -116,10 +130,12 @@ int run(const run_options& o) {
   }
   prepare_run_directory(dir);
   write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  control::save_models(dir / "models");
+  control::set_model_cache_directory(dir / "models");
   if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
   install_stop_handlers();
   if (resolved.contains("islands")) return run_islands_in_process(resolved, request);
-  return exp->run(request);
+  return finish_run(exp->run(request), resolved, request);
 }
 
 struct resume_options {
@@ -138,6 +154,9 @@ int resume(const resume_options& o) {
     throw input_error(dir.string(), "not a run directory (no config.json)");
   nlohmann::json raw = read_json_file(config_file);
   if (!raw.is_object()) throw input_error(config_file.string(), "a config must be a JSON object");
+  // The run's node models were cached in its directory; a missing one is trained again there.
+  control::set_model_cache_directory(dir / "models");
+  control::set_model_log(o.quiet ? nullptr : &std::cerr);
   const bool changed = o.generations.has_value() || o.max_evaluations.has_value();
   if (o.generations) raw["stop"]["generations"] = *o.generations;
   if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
@@ -201,7 +220,7 @@ int resume(const resume_options& o) {
         std::cerr << "gnp: resuming " << dir.string() << " from " << file.filename().string()
                   << "\n";
       install_stop_handlers();
-      return exp->resume(doc, request);
+      return finish_run(exp->resume(doc, request), resolved, request);
     } catch (const corrupt_checkpoint& e) {
       // Keep the unreadable file for inspection, out of the way of the names checkpoints use.
       std::filesystem::path aside = file;

@@ -1,6 +1,8 @@
 #pragma once
 // Registers the generic stages for genome type G: evaluate, hill_climb, log, checkpoint, select,
-// vary, and the island model's migrate. A genome kind calls this once from its registration unit.
+// vary, and the island model's migrate. A genome kind calls this once from its registration unit,
+// naming the neighbour move its hill-climbing uses when a config names none (null: none, the
+// config must name one).
 
 #include "core/islands/migrate_stage.hpp"
 #include "core/stages/checkpoint_stage.hpp"
@@ -13,7 +15,7 @@
 namespace gnp {
 
 template <Genome G>
-void register_standard_stages() {
+void register_standard_stages(const nlohmann::json& default_move = nullptr) {
   auto& reg = stage_registry<G>();
   reg.add({"evaluate", "Evaluates individuals without fitness, in parallel (all of them if 'all').",
            schema().boolean("all", false, "re-evaluate every individual, elites included"),
@@ -105,26 +107,27 @@ void register_standard_stages() {
                    mutation_registry<G>().resolve(p.at("mutation"), join_path(path, "mutation"));
              return p;
            }});
-  reg.add({"hill_climb",
-           "Local search on the top individuals: single-gene moves kept only if fitness improves.",
-           schema()
-               .integer("top_k", 3, 1, std::nullopt, "how many of the fittest to improve")
-               .integer("attempts", 10, 1, std::nullopt, "moves tried per individual")
-               .integer("every", 1, 1, std::nullopt, "run every this many generations")
-               .any("move", nullptr, "neighbour move: a mutation {id, params} changing one gene"),
-           [](const nlohmann::json& p, const stage_setup<G>& setup) -> std::unique_ptr<stage<G>> {
-             if (p.at("move").is_null()) throw input_error("move", "is required");
-             return std::make_unique<hill_climb_stage<G>>(
-                 static_cast<std::size_t>(p.at("top_k").get<long long>()),
-                 static_cast<std::size_t>(p.at("attempts").get<long long>()),
-                 static_cast<std::size_t>(p.at("every").get<long long>()),
-                 mutation_registry<G>().create(p.at("move"), "move", setup.space));
-           },
-           [](nlohmann::json p, const std::string& path) {
-             if (!p.at("move").is_null())
-               p["move"] = mutation_registry<G>().resolve(p.at("move"), join_path(path, "move"));
-             return p;
-           }});
+  reg.add(
+      {"hill_climb",
+       "Local search on the top individuals: single-gene moves kept only if fitness improves.",
+       schema()
+           .integer("top_k", 3, 1, std::nullopt, "how many of the fittest to improve")
+           .integer("attempts", 10, 1, std::nullopt, "moves tried per individual")
+           .integer("every", 1, 1, std::nullopt, "run every this many generations")
+           .any("move", default_move, "neighbour move: a mutation {id, params} changing one gene"),
+       [](const nlohmann::json& p, const stage_setup<G>& setup) -> std::unique_ptr<stage<G>> {
+         if (p.at("move").is_null()) throw input_error("move", "is required");
+         return std::make_unique<hill_climb_stage<G>>(
+             static_cast<std::size_t>(p.at("top_k").get<long long>()),
+             static_cast<std::size_t>(p.at("attempts").get<long long>()),
+             static_cast<std::size_t>(p.at("every").get<long long>()),
+             mutation_registry<G>().create(p.at("move"), "move", setup.space));
+       },
+       [](nlohmann::json p, const std::string& path) {
+         if (!p.at("move").is_null())
+           p["move"] = mutation_registry<G>().resolve(p.at("move"), join_path(path, "move"));
+         return p;
+       }});
 }
 
 }  // namespace gnp
