@@ -2,6 +2,7 @@
 // Per-generation statistics. `stats.csv` holds exactly these columns and nothing that depends on
 // timing, so two runs with the same config and seed give byte-identical files.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct generation_stats {
   double best = 0, mean = 0, median = 0, worst = 0, stddev = 0;
   std::uint64_t unique_genomes = 0;
   double best_so_far = 0;
+  double top3_mean = 0;  ///< mean fitness of the three fittest (all of them when fewer)
 };
 
 /// Summary of the evaluated population (NaN fitness values are left out of the moments).
@@ -33,6 +35,27 @@ void from_json(const nlohmann::json& j, generation_stats& s);
 
 /// Moments of a sample in a fixed summation order (deterministic).
 generation_stats summarize_values(std::vector<double> values);
+
+/// The mean of a sample with its two-sided confidence interval from Student's t distribution:
+/// mean +- t(1 - (1 - level) / 2, n - 1) * sd / sqrt(n), sd the sample standard deviation.
+struct confidence_interval {
+  std::size_t n = 0;         ///< values used (NaN values are left out)
+  double mean = 0;           ///< NaN without values
+  double sd = 0;             ///< NaN with fewer than two values
+  double half_width = 0;     ///< NaN with fewer than two values
+  double low = 0, high = 0;  ///< mean -+ half_width
+};
+
+/// Values summed in the order given, so the same sample always gives the same bits. `level` in
+/// (0, 1); 0.95 by default. Throws std::invalid_argument for a level outside (0, 1).
+confidence_interval mean_confidence_interval(const std::vector<double>& values,
+                                             double level = 0.95);
+
+/// P(T <= t) for Student's t with `dof` > 0 degrees of freedom.
+double student_t_cdf(double t, double dof);
+/// The t with P(T <= t) = p, p in (0, 1) (e.g. 12.706 for p = 0.975, dof = 1). Throws
+/// std::invalid_argument for p outside (0, 1) or dof <= 0.
+double student_t_quantile(double p, double dof);
 
 template <Genome G>
 generation_stats summarize(const population<G>& pop, std::uint64_t generation,

@@ -124,11 +124,18 @@ TEST(Engine, StatsRowPerGenerationAndBestSoFarNeverDecreases) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line,
-            "generation,evaluations,best,mean,median,worst,stddev,unique_genomes,best_so_far");
+            "generation,evaluations,best,mean,median,worst,stddev,unique_genomes,best_so_far,"
+            "top3_mean");
   double previous = -1e300;
   int rows = 0;
   while (std::getline(in, line)) {
-    const double best_so_far = std::stod(line.substr(line.rfind(',') + 1));
+    const std::string head = line.substr(0, line.rfind(','));
+    const double best_so_far = std::stod(head.substr(head.rfind(',') + 1));
+    const double top3 = std::stod(line.substr(line.rfind(',') + 1));
+    // best is the third column: generation,evaluations,best,...
+    const std::size_t c1 = line.find(','), c2 = line.find(',', c1 + 1);
+    const double best = std::stod(line.substr(c2 + 1, line.find(',', c2 + 1) - c2 - 1));
+    EXPECT_LE(top3, best);
     EXPECT_GE(best_so_far, previous);
     previous = best_so_far;
     ++rows;

@@ -107,7 +107,7 @@ TEST(IslandsParallel, LayoutManifestsAndMigrationRecords) {
   const std::string stats = read_text_file(d / "stats.csv");
   EXPECT_EQ(stats.substr(0, stats.find('\n')),
             "island,generation,evaluations,best,mean,median,worst,stddev,unique_genomes,"
-            "best_so_far");
+            "best_so_far,top3_mean");
   EXPECT_EQ(std::count(stats.begin(), stats.end(), '\n'), 1 + 3 * 7);
   EXPECT_EQ(stats.substr(stats.find('\n') + 1, 4), "0,0,");
   // Each island has its own seed and ids.
