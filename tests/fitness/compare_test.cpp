@@ -1,0 +1,283 @@
+#include "fitness/compare.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+
+namespace gnp::fitness {
+namespace {
+
+using nlohmann::json;
+
+std::string source(const std::string& relative) {
+  return std::string(GNP_SOURCE_DIR) + "/" + relative;
+}
+
+json base() {
+  return json::parse(R"({
+    "scoring": {"problem": {"id": "soccer", "params": {"episodes": 2, "episode": {"steps": 600}}}},
+    "methods": [{"name": "flc", "kind": "controller", "controller": "flc-pursuit"}]})");
+}
+
+// The message of the input_error `from_json` throws for `config`.
+std::string error_of(const json& config) {
+  try {
+    (void)compare_config::from_json(config, "c.json");
+  } catch (const input_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(CompareConfig, DefaultsFillEverythingButMethodsAndScoring) {
+  const compare_config c = compare_config::from_json(base(), "c.json");
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  ASSERT_EQ(c.scenarios.size(), 5u);
+  EXPECT_EQ(c.scenarios[0].at("id"), "test-set");
+  EXPECT_EQ(c.scenarios[4].at("id"), "close-to-wall-4");
+  EXPECT_EQ(c.traces.size(), 4u);
+  EXPECT_TRUE(c.test_episodes.is_null());
+  EXPECT_EQ(c.overrides, (json{{"train", json::object()}, {"evolve", json::object()}}));
+  EXPECT_EQ(c.scoring_source, "inline");
+  EXPECT_EQ(c.scoring_problem.at("params").at("episodes"), 2);
+  ASSERT_EQ(c.methods.size(), 1u);
+  EXPECT_EQ(c.methods[0].kind, method_kind::controller);
+  EXPECT_EQ(c.methods[0].label, "flc");
+  EXPECT_EQ(c.methods[0].controller.at("id"), "flc-pursuit");
+  EXPECT_EQ(c.methods[0].features.at("extra_stage"), "");
+  EXPECT_FALSE(c.quick_applied);
+}
+
+TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
+  // Method paths are relative to the source tree, as for every shipped config.
+  struct in_source_tree {
+    std::filesystem::path was = std::filesystem::current_path();
+    in_source_tree() { std::filesystem::current_path(GNP_SOURCE_DIR); }
+    ~in_source_tree() { std::filesystem::current_path(was); }
+  } cd;
+  json raw = read_json_file("configs/compare.json");
+  // The flagship variant without hill-climbing may not exist yet in this tree.
+  if (!std::filesystem::exists("configs/gnp-frl-no-hc.json")) {
+    auto& ms = raw["methods"];
+    for (auto it = ms.begin(); it != ms.end(); ++it)
+      if (it->value("config", "") == "configs/gnp-frl-no-hc.json") {
+        ms.erase(it);
+        break;
+      }
+  }
+  const compare_config c = compare_config::from_json(raw, "configs/compare.json");
+  EXPECT_EQ(c.scoring_source, "configs/gnp-frl.json");
+  EXPECT_EQ(c.seeds.size(), 5u);
+  EXPECT_GE(c.methods.size(), 8u);
+  const json flagship = read_json_file(source("configs/gnp-frl.json"));
+  const json& raw_fitness = flagship.at("problem").at("params").at("fitness");
+  EXPECT_EQ(c.scoring_problem.at("params").at("fitness").at("id"),
+            raw_fitness.is_string() ? raw_fitness : raw_fitness.at("id"));
+}
+
+TEST(CompareConfig, SeedsAreACountOrAListOfDistinctSeeds) {
+  json j = base();
+  j["seeds"] = 3;
+  EXPECT_EQ(compare_config::from_json(j, "c.json").seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  j["seeds"] = {7, 2};
+  EXPECT_EQ(compare_config::from_json(j, "c.json").seeds, (std::vector<std::uint64_t>{7, 2}));
+  j["seeds"] = 0;
+  EXPECT_NE(error_of(j).find("c.json: seeds: a seed count must be"), std::string::npos);
+  j["seeds"] = {1, 1};
+  EXPECT_NE(error_of(j).find("c.json: seeds[1]: seed 1 is listed twice"), std::string::npos);
+  j["seeds"] = {1, -2};
+  EXPECT_NE(error_of(j).find("seeds[1]: must be an integer >= 0"), std::string::npos);
+  j["seeds"] = "five";
+  EXPECT_NE(error_of(j).find("c.json: seeds:"), std::string::npos);
+
+  compare_config c = compare_config::from_json(base(), "c.json");
+  c.set_seed_count(2);
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{1, 2}));
+  try {
+    c.set_seed_count(0);
+    FAIL() << "no error";
+  } catch (const input_error& e) {
+    EXPECT_EQ(std::string(e.what()), "--seeds: must be in [1, 100000], got 0");
+  }
+}
+
+TEST(CompareConfig, BadMethodsNameTheField) {
+  json j = base();
+  j["methods"][0]["kind"] = "bogus";
+  EXPECT_EQ(error_of(j),
+            "c.json: methods[0].kind: unknown method kind 'bogus' (known: controller, train, "
+            "evolve)");
+  j = base();
+  j["methods"][0].erase("kind");
+  EXPECT_NE(error_of(j).find("c.json: methods[0].kind: unknown method kind"), std::string::npos);
+  j = base();
+  j["methods"].push_back({{"name", "t"}, {"kind", "train"}, {"config", "no/such/file.json"}});
+  EXPECT_EQ(error_of(j), "c.json: methods[1].config: no such file 'no/such/file.json'");
+  j = base();
+  j["methods"].push_back(j["methods"][0]);
+  EXPECT_EQ(error_of(j), "c.json: methods[1].name: 'flc' names two methods");
+  j = base();
+  j["methods"][0]["name"] = "a/b";
+  EXPECT_NE(error_of(j).find("c.json: methods[0].name:"), std::string::npos);
+  j = base();
+  j["methods"][0]["colour"] = "red";
+  EXPECT_NE(error_of(j).find("c.json: methods[0].colour: unknown key"), std::string::npos);
+  j = base();
+  j["methods"][0]["controller"] = "no-such-controller";
+  EXPECT_NE(error_of(j).find("c.json: methods[0].controller.id:"), std::string::npos);
+  j = base();
+  j["methods"][0]["features"] = {{"speed", "fast"}};
+  EXPECT_NE(error_of(j).find("c.json: methods[0].features.speed: unknown feature"),
+            std::string::npos);
+  j = base();
+  j["methods"] = json::array();
+  EXPECT_NE(error_of(j).find("c.json: methods: must be a non-empty array"), std::string::npos);
+}
+
+TEST(CompareConfig, MethodConfigFilesAreChecked) {
+  json j = base();
+  j["methods"].push_back(
+      {{"name", "frl"}, {"kind", "train"}, {"config", source("configs/train/fuzzy-rl.json")}});
+  j["methods"].push_back(
+      {{"name", "gnp"}, {"kind", "evolve"}, {"config", source("configs/gnp-pursuit.json")}});
+  const compare_config c = compare_config::from_json(j, "c.json");
+  EXPECT_EQ(c.methods[1].kind, method_kind::train);
+  EXPECT_EQ(c.methods[2].kind, method_kind::evolve);
+
+  // A training config with a bad field is reported with its own file and field.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("gnp-compare-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "bad-train.json", R"({"alpha": 0})");
+  j = base();
+  j["methods"].push_back(
+      {{"name", "t"}, {"kind", "train"}, {"config", (dir / "bad-train.json").string()}});
+  EXPECT_NE(error_of(j).find("bad-train.json: alpha:"), std::string::npos);
+  // An evolution config must be a GNP soccer experiment.
+  write_file_atomic(dir / "sphere.json", read_text_file(source("configs/sphere.json")));
+  j = base();
+  j["methods"].push_back(
+      {{"name", "s"}, {"kind", "evolve"}, {"config", (dir / "sphere.json").string()}});
+  EXPECT_NE(error_of(j).find("sphere.json: genome.id: compare evolves gnp genomes only"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CompareConfig, ScoringAndTestAreValidated) {
+  json j = base();
+  j.erase("scoring");
+  EXPECT_EQ(error_of(j), "c.json: scoring: is required");
+  j["scoring"] = {{"problem_of", "no/such/config.json"}};
+  EXPECT_EQ(error_of(j), "c.json: scoring.problem_of: no such file 'no/such/config.json'");
+  j["scoring"] = {{"problem", {{"id", "soccer"}, {"params", {{"episodes", 0}}}}}};
+  EXPECT_NE(error_of(j).find("c.json: scoring.problem.params.episodes:"), std::string::npos);
+  j = base();
+  j["test"] = {{"scenarios", {"test-set", "no-such-scenario"}}};
+  EXPECT_NE(error_of(j).find("c.json: test.scenarios[1].id:"), std::string::npos);
+  j["test"] = {{"scenarios", {"test-set"}}, {"traces", {"close-to-wall-1"}}};
+  EXPECT_EQ(error_of(j),
+            "c.json: test.traces[0]: \"close-to-wall-1\" is not one of test.scenarios");
+  j["test"] = {{"scenarios", {"test-set", "test-set"}}, {"traces", json::array()}};
+  EXPECT_NE(error_of(j).find("c.json: test.scenarios[1]: 'test-set' is listed twice"),
+            std::string::npos);
+  j = base();
+  j["quick"] = {{"evolve", 3}};
+  EXPECT_EQ(error_of(j), "c.json: quick.evolve: must be a JSON merge patch (an object)");
+  j["quick"] = {{"generations", 3}};
+  EXPECT_NE(error_of(j).find("c.json: quick.generations:"), std::string::npos);
+}
+
+TEST(CompareQuick, ShrinksTheScoringAndTheTest) {
+  json j = base();
+  j["quick"] = {{"scoring", {{"params", {{"episode", {{"steps", 120}}}}}}}, {"test_episodes", 3}};
+  const compare_config q = compare_config::from_json(j, "c.json").with_quick();
+  EXPECT_TRUE(q.quick_applied);
+  EXPECT_EQ(q.scoring_problem.at("params").at("episode").at("steps"), 120);
+  EXPECT_EQ(q.scoring_problem.at("params").at("episodes"), 2);
+  EXPECT_EQ(q.test_episodes, 3);
+}
+
+TEST(CompareQuick, ScalesTheMakeUpAndTheNodeTraining) {
+  const json config = json::parse(R"({
+    "population_size": 300,
+    "genome": {"id": "gnp", "params": {"library": ["ball_angle",
+      {"id": "controller", "name": "n", "params": {"controller": {"id": "trained",
+        "params": {"train": {"steps": 120000, "seed": 1}}}}}]}},
+    "pipeline": [{"id": "evaluate"},
+      {"id": "vary", "params": {"elites": 1, "crossover_offspring": 120, "mutation_offspring": 179}}],
+    "stop": {"generations": 100000, "max_evaluations": 16500}})");
+  const json quick = json::parse(R"({"train": {}, "scoring": {}, "test_episodes": null,
+    "evolve": {"population_size": 20, "stop": {"generations": 3, "max_evaluations": 0}},
+    "node_training_steps": 500})");
+  const json q = apply_quick_evolve(config, quick);
+  EXPECT_EQ(q.at("population_size"), 20);
+  EXPECT_EQ(q.at("stop").at("generations"), 3);
+  EXPECT_EQ(q.at("stop").at("max_evaluations"), 0);
+  const json& vary = q.at("pipeline").at(1).at("params");
+  EXPECT_EQ(vary.at("elites"), 1);
+  EXPECT_EQ(vary.at("mutation_offspring"), 11);  // 179 of 300, scaled down
+  EXPECT_EQ(vary.at("crossover_offspring"), 8);  // the rest
+  EXPECT_EQ(q.at("genome")
+                .at("params")
+                .at("library")
+                .at(1)
+                .at("params")
+                .at("controller")
+                .at("params")
+                .at("train")
+                .at("steps"),
+            500);
+  const json t =
+      apply_quick_train(json{{"steps", 120000}, {"seed", 4}}, json{{"train", {{"steps", 3000}}}});
+  EXPECT_EQ(t.at("steps"), 3000);
+  EXPECT_EQ(t.at("seed"), 4);
+}
+
+TEST(CompareMetrics, BallsPerMinuteFromThePerEpisodeMeans) {
+  const json scope = {{"fitness", 0.5},
+                      {"metrics",
+                       {{"time_s", 15.0},
+                        {"balls_reached", 2.5},
+                        {"mean_abs_ball_angle_deg", 30.0},
+                        {"mean_time_to_reach_s", nullptr},
+                        {"wall_contacts", 1.0},
+                        {"close_to_wall_steps", 12.0},
+                        {"mean_speed_mps", 0.4}}}};
+  const json cost = {{"evaluations", 100}, {"simulated_steps", 9000}};
+  const std::vector<double> v = scope_values(scope, cost);
+  ASSERT_EQ(v.size(), compare_metrics().size());
+  EXPECT_DOUBLE_EQ(v[0], 10.0);
+  EXPECT_DOUBLE_EQ(v[1], 30.0);
+  EXPECT_TRUE(std::isnan(v[2]));
+  EXPECT_DOUBLE_EQ(v[6], 0.5);
+  EXPECT_DOUBLE_EQ(v[7], 100.0);
+  EXPECT_DOUBLE_EQ(v[8], 9000.0);
+}
+
+TEST(CompareSummary, OneRowPerMethodAndScopeWithMeansAndIntervals) {
+  json j = base();
+  j["test"] = {{"scenarios", {"test-set"}}, {"traces", json::array()}};
+  const compare_config c = compare_config::from_json(j, "c.json");
+  std::vector<std::vector<seed_result>> results(1);
+  for (const double x : {1.0, 3.0}) {
+    seed_result r;
+    r.scopes.emplace_back("all", std::vector<double>(compare_metrics().size(), x));
+    r.scopes.emplace_back("test-set", std::vector<double>(compare_metrics().size(), 2 * x));
+    results[0].push_back(r);
+  }
+  const std::string csv = summary_csv(c, results);
+  EXPECT_EQ(csv.rfind("method,kind,scope,seeds,balls_per_minute_mean,balls_per_minute_ci95,", 0),
+            0u)
+      << csv;
+  EXPECT_NE(csv.find("\nflc,controller,all,2,2,12.706"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nflc,controller,test-set,2,4,25.41"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace gnp::fitness
