@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "control/model_cache.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "evo/graph_export.hpp"
@@ -55,6 +56,8 @@ int show(const show_options& o) {
   std::optional<evo::visit_counts> visits;
   nlohmann::json test;
   if (!config.empty()) {
+    // Trained node models come from the run's cache beside its config, as in `gnp eval RUN`.
+    control::set_model_cache_directory(config.parent_path() / "models");
     const fitness::soccer_experiment x =
         fitness::load_soccer_experiment(read_json_file(config), config.string());
     try {
