@@ -39,17 +39,10 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
   return out;
 }
 
-void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
-                               const nlohmann::json& doc, const checkpoint_policy& policy) {
+void write_checkpoint_file(const std::filesystem::path& dir, std::uint64_t generation,
+                           const std::string& bytes, const checkpoint_policy& policy) {
   std::filesystem::create_directories(dir);
-  const auto file = dir / checkpoint_file_name(generation, policy.format);
-  if (policy.format == "cbor") {
-    const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(doc);
-    write_file_atomic(file, std::string(bytes.begin(), bytes.end()));
-  } else {
-    // Compact: a population of graphs pretty-printed is several times larger and slower.
-    write_file_atomic(file, doc.dump() + "\n");
-  }
+  write_file_atomic(dir / checkpoint_file_name(generation, policy.format), bytes);
   // Retention runs only after the new file is safely in place, so the folder always holds a
   // valid checkpoint.
   const auto all = list_checkpoints(dir);
@@ -60,6 +53,17 @@ void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t g
     const bool milestone =
         policy.keep_every > 0 && gen % static_cast<std::uint64_t>(policy.keep_every) == 0;
     if (!recent && !milestone && gen <= generation) std::filesystem::remove(path);
+  }
+}
+
+void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
+                               const nlohmann::json& doc, const checkpoint_policy& policy) {
+  if (policy.format == "cbor") {
+    const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(doc);
+    write_checkpoint_file(dir, generation, std::string(bytes.begin(), bytes.end()), policy);
+  } else {
+    // Compact: a population of graphs pretty-printed is several times larger and slower.
+    write_checkpoint_file(dir, generation, doc.dump() + "\n", policy);
   }
 }
 

@@ -10,6 +10,12 @@
 // are kept. Reading refuses a wrong format name or version and a config hash mismatch with an
 // `input_error` naming the file and the field; a document that does not parse or lacks a field
 // is reported as `corrupt_checkpoint`, so resume can skip it and fall back to an older one.
+//
+// A JSON checkpoint is written as text straight from the state (`append_checkpoint_text`), without
+// an intermediate nlohmann document: for a population of graphs the document's allocations, and
+// copying and freeing it, cost several times more than the text. The bytes are those of
+// `make_checkpoint(...).dump()`, the document CBOR checkpoints are encoded from; tests compare
+// the two.
 
 #include <cstdint>
 #include <filesystem>
@@ -54,7 +60,12 @@ std::optional<std::uint64_t> generation_of_file_name(const std::string& file,
 std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
     const std::filesystem::path& dir);
 
-/// Writes `doc` as generation `generation` and applies the retention policy.
+/// Writes `bytes`, a checkpoint already encoded in `policy.format`, as generation `generation`
+/// and applies the retention policy.
+void write_checkpoint_file(const std::filesystem::path& dir, std::uint64_t generation,
+                           const std::string& bytes, const checkpoint_policy& policy);
+
+/// Encodes `doc` in `policy.format` and writes it with `write_checkpoint_file`.
 void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
                                const nlohmann::json& doc, const checkpoint_policy& policy);
 
@@ -68,26 +79,124 @@ nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
 template <Genome G>
 nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stage,
                                const nlohmann::json& timing) {
+  // Assigned member by member with moves: an initializer list would copy every subtree.
   nlohmann::json pop = nlohmann::json::array();
+  pop.get_ref<nlohmann::json::array_t&>().reserve(s.pop.size());
   for (const auto& ind : s.pop)
     pop.push_back(ind);
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : s.history)
     history.push_back(h);
-  return {{"format", checkpoint_format_name},
-          {"version", checkpoint_format_version},
-          {"config", s.config},
-          {"config_sha256", s.config_hash},
-          {"seed", s.seed},
-          {"generation", s.generation},
-          {"evaluations", s.evaluations},
-          {"next_id", s.next_id},
-          {"resume_stage", resume_stage},
-          {"population", pop},
-          {"best", s.best ? nlohmann::json(*s.best) : nlohmann::json()},
-          {"history", history},
-          {"problem_state", s.problem_state},
-          {"timing", timing}};
+  nlohmann::json doc = nlohmann::json::object();
+  doc["format"] = checkpoint_format_name;
+  doc["version"] = checkpoint_format_version;
+  doc["config"] = s.config;
+  doc["config_sha256"] = s.config_hash;
+  doc["seed"] = s.seed;
+  doc["generation"] = s.generation;
+  doc["evaluations"] = s.evaluations;
+  doc["next_id"] = s.next_id;
+  doc["resume_stage"] = resume_stage;
+  doc["population"] = std::move(pop);
+  doc["best"] = s.best ? nlohmann::json(*s.best) : nlohmann::json();
+  doc["history"] = std::move(history);
+  doc["problem_state"] = s.problem_state;
+  doc["timing"] = timing;
+  return doc;
+}
+
+/// Writes an individual as `nlohmann::json(ind).dump()` would (core/individual.hpp), its genome
+/// through the genome's own `write_json` when it has one.
+template <Genome G>
+void write_json(json_writer& w, const individual<G>& ind) {
+  w.begin_object();
+  w.key("birth_generation");
+  w.number(ind.birth_generation);
+  w.key("evaluated");
+  w.boolean(ind.evaluated);
+  w.key("evaluations");
+  w.number(ind.evaluations);
+  w.key("fitness");
+  w.number(ind.fitness);
+  w.key("genome");
+  write_value(w, ind.genome);
+  w.key("id");
+  w.number(ind.id);
+  w.key("objectives");
+  w.begin_array();
+  for (const double o : ind.objectives)
+    w.number(o);
+  w.end_array();
+  w.key("parents");
+  w.begin_array();
+  for (const std::uint64_t p : ind.parents)
+    w.number(p);
+  w.end_array();
+  w.end_object();
+}
+
+/// Appends `make_checkpoint(s, resume_stage, timing).dump()` to `out`, written directly (the keys
+/// in sorted order).
+template <Genome G>
+void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
+                            const nlohmann::json& timing) {
+  json_writer w(out);
+  w.begin_object();
+  w.key("best");
+  if (s.best)
+    write_json(w, *s.best);
+  else
+    w.null();
+  w.key("config");
+  w.document(s.config);
+  w.key("config_sha256");
+  w.string(s.config_hash);
+  w.key("evaluations");
+  w.number(s.evaluations);
+  w.key("format");
+  w.string(checkpoint_format_name);
+  w.key("generation");
+  w.number(s.generation);
+  w.key("history");
+  w.begin_array();
+  for (const auto& h : s.history)
+    write_value(w, h);
+  w.end_array();
+  w.key("next_id");
+  w.number(s.next_id);
+  w.key("population");
+  w.begin_array();
+  for (const auto& ind : s.pop)
+    write_json(w, ind);
+  w.end_array();
+  w.key("problem_state");
+  w.document(s.problem_state);
+  w.key("resume_stage");
+  w.number(resume_stage);
+  w.key("seed");
+  w.number(s.seed);
+  w.key("timing");
+  w.document(timing);
+  w.key("version");
+  w.number(checkpoint_format_version);
+  w.end_object();
+}
+
+/// Replaces `out` with the checkpoint file's bytes in `format`: "json", the text of
+/// `append_checkpoint_text` and a newline, or "cbor". `out` keeps its capacity, so a caller that
+/// reuses one buffer does not allocate and fault in megabytes of fresh memory every generation.
+template <Genome G>
+void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
+                       const nlohmann::json& timing, const std::string& format) {
+  out.clear();
+  if (format == "cbor") {
+    const std::vector<std::uint8_t> bytes =
+        nlohmann::json::to_cbor(make_checkpoint(s, resume_stage, timing));
+    out.assign(bytes.begin(), bytes.end());
+    return;
+  }
+  append_checkpoint_text(out, s, resume_stage, timing);
+  out += '\n';
 }
 
 /// Restores the evolving part of an engine state; returns the resume stage index.
@@ -103,8 +212,16 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s) {
     s.next_id = doc.at("next_id").get<std::uint64_t>();
     field = "population";
     s.pop.clear();
-    for (const auto& j : doc.at("population"))
-      s.pop.push_back(j.get<individual<G>>());
+    const nlohmann::json& pop = doc.at("population");
+    s.pop.reserve(pop.size());
+    for (std::size_t i = 0; i < pop.size(); ++i) {
+      try {
+        s.pop.push_back(pop.at(i).get<individual<G>>());
+      } catch (const input_error& e) {
+        // Which individual, not only which of its fields.
+        throw corrupt_checkpoint(e.nested(join_path("population", i)).what());
+      }
+    }
     if (s.pop.size() != s.population_size)
       throw corrupt_checkpoint("population: holds " + std::to_string(s.pop.size()) +
                                " individuals, the config says " +

@@ -91,6 +91,73 @@ std::string dump_pretty(const nlohmann::json& j) {
   return j.dump(2) + "\n";
 }
 
+void json_writer::key(std::string_view k) {
+  separate();
+  append_string(k);
+  m_out += ':';
+  m_comma = false;
+}
+
+void json_writer::string(std::string_view s) {
+  separate();
+  append_string(s);
+}
+
+void json_writer::append_string(std::string_view s) {
+  // Printable ASCII other than the quote and the backslash is copied as is by nlohmann too;
+  // anything else (escapes, UTF-8, invalid bytes) goes through nlohmann, so its escaping and its
+  // refusal of invalid UTF-8 stay the same.
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x80 || c == '"' || c == '\\') {
+      m_out += nlohmann::json(std::string(s)).dump();
+      return;
+    }
+  }
+  m_out += '"';
+  m_out += s;
+  m_out += '"';
+}
+
+void json_writer::number(double x) {
+  separate();
+  if (!std::isfinite(x)) {
+    m_out += "null";
+    return;
+  }
+  // nlohmann's own Grisu2 formatting, so the bytes match dump(); it needs at most 25 chars.
+  std::array<char, 64> buf{};
+  const char* end = ::nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);
+  m_out.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+}
+
+void json_writer::append_integer(std::int64_t x) {
+  std::array<char, 24> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  m_out.append(buf.data(), static_cast<std::size_t>(res.ptr - buf.data()));
+}
+
+void json_writer::append_integer(std::uint64_t x) {
+  std::array<char, 24> buf{};
+  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+  m_out.append(buf.data(), static_cast<std::size_t>(res.ptr - buf.data()));
+}
+
+void json_writer::boolean(bool b) {
+  separate();
+  m_out += b ? "true" : "false";
+}
+
+void json_writer::null() {
+  separate();
+  m_out += "null";
+}
+
+void json_writer::document(const nlohmann::json& j) {
+  separate();
+  m_out += j.dump();
+}
+
 std::string format_double(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";

@@ -6,8 +6,12 @@
 // content gives equal bytes. Files are written atomically: a temporary file in the same folder,
 // fsync, rename, fsync of the folder, so a crash leaves either the old file or the new one.
 
+#include <concepts>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +32,76 @@ std::string dump_pretty(const nlohmann::json& j);
 
 /// Reads a whole file; `input_error` naming the file if it cannot be opened.
 std::string read_text_file(const std::filesystem::path& file);
+
+/// Appends compact JSON text to a string without building a document. The bytes are exactly
+/// those of nlohmann's `dump()` of the same document (doubles in its shortest round-trip form,
+/// `-0.0`, and `null` for NaN and infinities; strings escaped as it escapes them), provided each
+/// object's keys are written in ascending byte order, the order in which nlohmann's objects keep
+/// them. A DOM costs an allocation per value, which is most of the time of writing a large
+/// population; tests compare both paths byte for byte.
+class json_writer {
+ public:
+  explicit json_writer(std::string& out) : m_out(out) {}
+
+  void begin_object() { open('{'); }
+  void end_object() { close('}'); }
+  void begin_array() { open('['); }
+  void end_array() { close(']'); }
+  /// The key of the next value; keys of one object must come in ascending order.
+  void key(std::string_view k);
+
+  void string(std::string_view s);
+  void number(double x);
+  template <std::integral T>
+  requires(!std::same_as<T, bool>) void number(T x) {
+    separate();
+    if constexpr (std::is_signed_v<T>)
+      append_integer(static_cast<std::int64_t>(x));
+    else
+      append_integer(static_cast<std::uint64_t>(x));
+  }
+  void boolean(bool b);
+  void null();
+  /// A whole document, written as nlohmann writes it (for the small, irregular parts).
+  void document(const nlohmann::json& j);
+
+ private:
+  void separate() {
+    if (m_comma) m_out += ',';
+    m_comma = true;
+  }
+  void open(char c) {
+    separate();
+    m_out += c;
+    m_comma = false;
+  }
+  void close(char c) {
+    m_out += c;
+    m_comma = true;
+  }
+  void append_integer(std::int64_t x);
+  void append_integer(std::uint64_t x);
+  void append_string(std::string_view s);
+
+  std::string& m_out;
+  bool m_comma = false;  ///< a value precedes at this level, so the next one needs a comma
+};
+
+/// A type that writes itself through `json_writer`: `write_json(w, x)` (found by ADL) writes the
+/// bytes of `nlohmann::json(x).dump()`.
+template <class T>
+concept json_streamable = requires(json_writer& w, const T& x) {
+  write_json(w, x);
+};
+
+/// Writes `x` through its `write_json` when it has one, otherwise through its nlohmann document.
+template <class T>
+void write_value(json_writer& w, const T& x) {
+  if constexpr (json_streamable<T>)
+    write_json(w, x);
+  else
+    w.document(nlohmann::json(x));
+}
 
 /// Shortest decimal text that parses back to the same double ("nan", "inf", "-inf" for the
 /// non-finite ones), for CSV files that must compare byte for byte.

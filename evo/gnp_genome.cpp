@@ -104,18 +104,58 @@ void validate_structure(const gnp_genome& g) {
 }
 
 void to_json(nlohmann::json& j, const gnp_genome& g) {
+  // Built bottom-up with moves: nlohmann's initializer lists copy their lvalue elements.
   nlohmann::json nodes = nlohmann::json::array();
+  nodes.get_ref<nlohmann::json::array_t&>().reserve(g.nodes.size());
   for (const auto& node : g.nodes) {
     nlohmann::json subs = nlohmann::json::array();
-    for (const auto& s : node.subs)
-      subs.push_back({{"function", s.function},
-                      {"param", s.param},
-                      {"q", s.q},
-                      {"connections", s.connections}});
-    nodes.push_back(
-        {{"type", to_string(node.type)}, {"time_delay", node.time_delay}, {"subs", subs}});
+    for (const auto& s : node.subs) {
+      nlohmann::json sub = nlohmann::json::array();
+      auto& a = sub.get_ref<nlohmann::json::array_t&>();
+      a.reserve(4);
+      a.emplace_back(s.function);
+      a.emplace_back(s.param);
+      a.emplace_back(s.q);
+      a.emplace_back(s.connections);
+      subs.push_back(std::move(sub));
+    }
+    nlohmann::json jn = nlohmann::json::array();
+    auto& a = jn.get_ref<nlohmann::json::array_t&>();
+    a.reserve(3);
+    a.emplace_back(to_string(node.type));
+    a.emplace_back(node.time_delay);
+    a.push_back(std::move(subs));
+    nodes.push_back(std::move(jn));
   }
-  j = {{"nodes", nodes}};
+  j = nlohmann::json::object();
+  j["nodes"] = std::move(nodes);
+}
+
+void write_json(json_writer& w, const gnp_genome& g) {
+  w.begin_object();
+  w.key("nodes");
+  w.begin_array();
+  for (const auto& node : g.nodes) {
+    w.begin_array();
+    w.string(to_string(node.type));
+    w.number(node.time_delay);
+    w.begin_array();
+    for (const auto& s : node.subs) {
+      w.begin_array();
+      w.string(s.function);
+      w.number(s.param);
+      w.number(s.q);
+      w.begin_array();
+      for (const std::uint32_t c : s.connections)
+        w.number(c);
+      w.end_array();
+      w.end_array();
+    }
+    w.end_array();
+    w.end_array();
+  }
+  w.end_array();
+  w.end_object();
 }
 
 namespace {
@@ -140,45 +180,78 @@ std::uint32_t index(const nlohmann::json& v, const std::string& path) {
   return static_cast<std::uint32_t>(x);
 }
 
+node_type parse_type(const nlohmann::json& type, const std::string& path) {
+  if (type == "start") return node_type::start;
+  if (type == "judgment") return node_type::judgment;
+  if (type == "processing") return node_type::processing;
+  throw input_error(path, "must be start, judgment or processing, got " + type.dump());
+}
+
+// The fields of a sub-node, whichever form they came in.
+sub_node parse_sub(const nlohmann::json& function, const nlohmann::json& param,
+                   const nlohmann::json& q, const nlohmann::json& conns, const std::string& path) {
+  sub_node sub;
+  if (!function.is_string()) throw input_error(join_path(path, "function"), "must be a string");
+  sub.function = function.get<std::string>();
+  sub.param = number(param, join_path(path, "param"));
+  sub.q = number(q, join_path(path, "q"));
+  const std::string cp = join_path(path, "connections");
+  if (!conns.is_array()) throw input_error(cp, "must be an array");
+  sub.connections.reserve(conns.size());
+  for (std::size_t k = 0; k < conns.size(); ++k)
+    sub.connections.push_back(index(conns[k], join_path(cp, k)));
+  return sub;
+}
+
+sub_node parse_sub(const nlohmann::json& js, const std::string& path) {
+  if (js.is_array()) {
+    if (js.size() != 4)
+      throw input_error(path, "must be [function, param, q, connections], got " +
+                                  std::to_string(js.size()) + " elements");
+    return parse_sub(js[0], js[1], js[2], js[3], path);
+  }
+  return parse_sub(field(js, "function", path), field(js, "param", path), field(js, "q", path),
+                   field(js, "connections", path), path);
+}
+
+gnp_node parse_node(const nlohmann::json& jn, const std::string& path) {
+  const nlohmann::json* type = nullptr;
+  const nlohmann::json* delay = nullptr;
+  const nlohmann::json* subs = nullptr;
+  if (jn.is_array()) {
+    if (jn.size() != 3)
+      throw input_error(
+          path, "must be [type, time_delay, subs], got " + std::to_string(jn.size()) + " elements");
+    type = &jn[0];
+    delay = &jn[1];
+    subs = &jn[2];
+  } else {
+    if (!jn.is_object())
+      throw input_error(path, "must be an array [type, time_delay, subs], got " + jn.dump());
+    type = &field(jn, "type", path);
+    delay = &field(jn, "time_delay", path);
+    subs = &field(jn, "subs", path);
+  }
+  gnp_node node;
+  node.type = parse_type(*type, join_path(path, "type"));
+  node.time_delay = index(*delay, join_path(path, "time_delay"));
+  const std::string sp = join_path(path, "subs");
+  if (!subs->is_array()) throw input_error(sp, "must be an array");
+  node.subs.reserve(subs->size());
+  for (std::size_t s = 0; s < subs->size(); ++s)
+    node.subs.push_back(parse_sub((*subs)[s], join_path(sp, s)));
+  return node;
+}
+
 }  // namespace
 
 void from_json(const nlohmann::json& j, gnp_genome& g) {
   const nlohmann::json& nodes = field(j, "nodes", "");
   if (!nodes.is_array()) throw input_error("nodes", "must be an array");
   gnp_genome out;
-  out.nodes.resize(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const std::string path = node_path(i);
-    const nlohmann::json& jn = nodes[i];
-    gnp_node& node = out.nodes[i];
-    const nlohmann::json& type = field(jn, "type", path);
-    if (type == "start")
-      node.type = node_type::start;
-    else if (type == "judgment")
-      node.type = node_type::judgment;
-    else if (type == "processing")
-      node.type = node_type::processing;
-    else
-      throw input_error(join_path(path, "type"),
-                        "must be start, judgment or processing, got " + type.dump());
-    node.time_delay = index(field(jn, "time_delay", path), join_path(path, "time_delay"));
-    const nlohmann::json& subs = field(jn, "subs", path);
-    if (!subs.is_array()) throw input_error(join_path(path, "subs"), "must be an array");
-    node.subs.resize(subs.size());
-    for (std::size_t s = 0; s < subs.size(); ++s) {
-      const std::string sp = sub_path(i, s);
-      sub_node& sub = node.subs[s];
-      const nlohmann::json& fn = field(subs[s], "function", sp);
-      if (!fn.is_string()) throw input_error(join_path(sp, "function"), "must be a string");
-      sub.function = fn.get<std::string>();
-      sub.param = number(field(subs[s], "param", sp), join_path(sp, "param"));
-      sub.q = number(field(subs[s], "q", sp), join_path(sp, "q"));
-      const nlohmann::json& conns = field(subs[s], "connections", sp);
-      if (!conns.is_array()) throw input_error(join_path(sp, "connections"), "must be an array");
-      for (std::size_t k = 0; k < conns.size(); ++k)
-        sub.connections.push_back(index(conns[k], join_path(join_path(sp, "connections"), k)));
-    }
-  }
+  out.nodes.reserve(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    out.nodes.push_back(parse_node(nodes[i], node_path(i)));
   validate_structure(out);
   g = std::move(out);
 }

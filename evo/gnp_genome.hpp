@@ -19,8 +19,16 @@
 // [0, 1] and Q-values finite. Whether a function name exists and its branch count matches is a
 // question for the node library: `gnp_space::validate`.
 //
-// JSON: {"nodes": [{"type": "start"|"judgment"|"processing", "time_delay": d,
-//                   "subs": [{"function": f, "param": p, "q": q, "connections": [...]}]}]}.
+// JSON. A checkpoint holds hundreds of genomes, so nodes and sub-nodes are positional arrays
+// rather than objects with keys (half the bytes, a fraction of the time to write and read):
+//   {"nodes": [[type, time_delay, [[function, param, q, [connections...]], ...]], ...]}
+// for example ["judgment", 1, [["ball_angle", 0.41, 0.8, [7, 3, 12, 9, 2]]]], with type
+// "start", "judgment" or "processing". `from_json` also reads the earlier keyed form
+//   {"nodes": [{"type": t, "time_delay": d,
+//               "subs": [{"function": f, "param": p, "q": q, "connections": [...]}]}]}
+// so older files still load; errors name the field by its meaning in either form
+// (`nodes[3].subs[0].param`). Doubles are written in nlohmann's round-trip form and read back
+// exactly.
 
 #include <cstdint>
 #include <string>
@@ -29,6 +37,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/genome.hpp"
+#include "core/json_io.hpp"
 
 namespace gnp::evo {
 
@@ -76,7 +85,9 @@ std::uint64_t genome_hash(const gnp_genome& g) noexcept;
 void validate_structure(const gnp_genome& g);
 
 void to_json(nlohmann::json& j, const gnp_genome& g);
-/// Parses and validates the structure; throws gnp::input_error naming the field.
+/// The bytes of `nlohmann::json(g).dump()`, written without building the document (checkpoints).
+void write_json(json_writer& w, const gnp_genome& g);
+/// Parses either form above, and validates the structure; throws gnp::input_error naming the field.
 void from_json(const nlohmann::json& j, gnp_genome& g);
 
 }  // namespace gnp::evo

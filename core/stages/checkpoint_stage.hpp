@@ -3,10 +3,13 @@
 // RUN/best.json, the best individual so far. A resumed run continues with the next stage.
 //
 // Serialising and writing take a while for large populations (and fsync is slow on some
-// disks), so the stage snapshots the state and writes it on a background thread while the next
-// generation runs. Only one write is ever in flight: the next checkpoint, and the end of the
-// run, wait for the previous one, and a failed write is reported there. The bytes written do
-// not depend on this overlap.
+// disks), so the stage copies the state into a snapshot and encodes and writes it on a
+// background thread while the next generation runs. On a machine whose cores all evaluate, that
+// thread takes its time from the evaluation, so both halves are kept small: the copy reuses the
+// previous snapshot's memory, and the text is written straight from the snapshot without a JSON
+// document (core/checkpoint.hpp) into a buffer kept from one generation to the next. Only one
+// write is ever in flight: the next checkpoint, and the end of the run, wait for the previous
+// one, and a failed write is reported there. The bytes written do not depend on this overlap.
 
 #include <chrono>
 #include <ctime>
@@ -36,31 +39,36 @@ class checkpoint_stage final : public stage<G> {
     timing["elapsed_seconds"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s.started).count();
     timing["written_at_unix"] = static_cast<long long>(std::time(nullptr));
-    // The snapshot shares nothing with the live state, so the next generation can go on.
-    auto snapshot = std::make_shared<engine_state<G>>();
-    snapshot->seed = s.seed;
-    snapshot->config = s.config;
-    snapshot->config_hash = s.config_hash;
-    snapshot->generation = s.generation;
-    snapshot->evaluations = s.evaluations;
-    snapshot->next_id = s.next_id;
-    snapshot->pop = s.pop;
-    snapshot->best = s.best;
-    snapshot->history = s.history;
-    snapshot->problem_state = s.problem_state;
-    const std::filesystem::path dir = s.settings->dir;
-    const std::size_t resume_stage = m_resume_stage;
-    m_pending = std::async(std::launch::async, [snapshot, timing, dir, resume_stage] {
-      const nlohmann::json doc = make_checkpoint(*snapshot, resume_stage, timing);
-      write_checkpoint_document(dir / "checkpoints", snapshot->generation, doc,
-                                checkpoint_policy_from(snapshot->config));
-      if (snapshot->best)
-        write_file_atomic(dir / "best.json",
-                          dump_pretty({{"generation", snapshot->generation},
-                                       {"problem", snapshot->config.at("problem")},
-                                       {"genome_kind", snapshot->config.at("genome").at("id")},
-                                       {"individual", *snapshot->best}}));
-    });
+    // The snapshot shares nothing with the live state, so the next generation can go on. It is
+    // assigned into the previous generation's copy, whose vectors and strings already have the
+    // capacity: the copy then allocates and frees next to nothing, where a fresh one would
+    // allocate, and later free, every node of every genome.
+    engine_state<G>& snap = m_snapshot;
+    snap.seed = s.seed;
+    snap.config = s.config;
+    snap.config_hash = s.config_hash;
+    snap.generation = s.generation;
+    snap.evaluations = s.evaluations;
+    snap.next_id = s.next_id;
+    snap.pop = s.pop;
+    snap.best = s.best;
+    snap.history = s.history;
+    snap.problem_state = s.problem_state;
+    // The snapshot and the buffer are the task's alone: the next task starts only after finish()
+    // has waited for this one.
+    m_pending = std::async(
+        std::launch::async,
+        [&snap, buffer = &m_buffer, timing, dir = s.settings->dir, resume_stage = m_resume_stage] {
+          const checkpoint_policy policy = checkpoint_policy_from(snap.config);
+          encode_checkpoint(*buffer, snap, resume_stage, timing, policy.format);
+          write_checkpoint_file(dir / "checkpoints", snap.generation, *buffer, policy);
+          if (snap.best)
+            write_file_atomic(dir / "best.json",
+                              dump_pretty({{"generation", snap.generation},
+                                           {"problem", snap.config.at("problem")},
+                                           {"genome_kind", snap.config.at("genome").at("id")},
+                                           {"individual", *snap.best}}));
+        });
   }
 
   void finish() override {
@@ -69,6 +77,9 @@ class checkpoint_stage final : public stage<G> {
 
  private:
   std::size_t m_resume_stage;
+  // Reused from one generation to the next (see run).
+  engine_state<G> m_snapshot;
+  std::string m_buffer;  ///< the encoded checkpoint
   std::future<void> m_pending;
 };
 

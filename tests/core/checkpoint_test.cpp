@@ -1,9 +1,15 @@
 #include "core/checkpoint.hpp"
 
+#include <bit>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
+
+#include "core/genomes/real_vector.hpp"
+#include "core/rng.hpp"
 
 namespace gnp {
 namespace {
@@ -61,6 +67,160 @@ TEST(Checkpoint, WrongVersionAndHashAreRefusedNamingTheField) {
   } catch (const input_error& e) {
     EXPECT_NE(std::string(e.what()).find("gen-000001.json: config_sha256"), std::string::npos);
   }
+}
+
+TEST(JsonWriter, WritesTheBytesOfDump) {
+  const nlohmann::json expected = {
+      {"a", nlohmann::json::array()},
+      {"b", nlohmann::json::object()},
+      {"c", {1, -2, 0}},
+      {"d", {{"x", true}, {"y", false}, {"z", nullptr}}},
+      {"e", {0.1, -0.0, 0.0, 1.0, 1e21, 1e-7, 123456.789, -5e-324, 1.7976931348623157e308}},
+      {"f", {std::numeric_limits<std::uint64_t>::max(), std::numeric_limits<std::int64_t>::min()}},
+      {"g", {"plain", "quote \" and \\", "tab\tnew\nline\x01", "caf\xc3\xa9", "\x7f", ""}},
+      {"h", nullptr}};
+  std::string text;
+  json_writer w(text);
+  w.begin_object();
+  w.key("a");
+  w.begin_array();
+  w.end_array();
+  w.key("b");
+  w.begin_object();
+  w.end_object();
+  w.key("c");
+  w.begin_array();
+  w.number(1U);
+  w.number(-2);
+  w.number(std::size_t{0});
+  w.end_array();
+  w.key("d");
+  w.begin_object();
+  w.key("x");
+  w.boolean(true);
+  w.key("y");
+  w.boolean(false);
+  w.key("z");
+  w.null();
+  w.end_object();
+  w.key("e");
+  w.begin_array();
+  for (const auto& x : expected.at("e"))
+    w.number(x.get<double>());
+  w.end_array();
+  w.key("f");
+  w.begin_array();
+  w.number(std::numeric_limits<std::uint64_t>::max());
+  w.number(std::numeric_limits<std::int64_t>::min());
+  w.end_array();
+  w.key("g");
+  w.begin_array();
+  for (const auto& x : expected.at("g"))
+    w.string(x.get<std::string>());
+  w.end_array();
+  w.key("h");
+  w.document(nullptr);
+  w.end_object();
+  EXPECT_EQ(text, expected.dump());
+}
+
+TEST(JsonWriter, DoublesMatchDumpAndRoundTrip) {
+  rng r = rng::stream(7, {tag("json_writer")});
+  for (int i = 0; i < 20000; ++i) {
+    // Arbitrary bit patterns cover every exponent; a few non-finite ones become null.
+    const double x = std::bit_cast<double>(r.next());
+    std::string text;
+    json_writer w(text);
+    w.number(x);
+    ASSERT_EQ(text, nlohmann::json(x).dump()) << i;
+    if (std::isfinite(x)) {
+      const double back = nlohmann::json::parse(text).get<double>();
+      ASSERT_EQ(std::memcmp(&back, &x, sizeof x), 0) << text;
+    }
+  }
+  std::string text;
+  json_writer w(text);
+  w.number(std::numeric_limits<double>::quiet_NaN());
+  w.number(-std::numeric_limits<double>::infinity());
+  EXPECT_EQ(text, "null,null");
+}
+
+engine_state<real_vector> sample_state() {
+  engine_state<real_vector> s;
+  s.seed = 11;
+  s.config = {{"seed", 11}, {"checkpoint", {{"format", "json"}}}, {"name", "t\u00e9st"}};
+  s.config_hash = "0123abcd";
+  s.generation = 4;
+  s.evaluations = 1234;
+  s.next_id = 77;
+  for (std::uint64_t i = 0; i < 5; ++i) {
+    individual<real_vector> ind;
+    ind.genome.values = {0.1 * static_cast<double>(i), -1.0 / 3.0, 1e-300};
+    ind.id = 70 + i;
+    ind.parents = {i, i + 1};
+    ind.birth_generation = i;
+    ind.evaluations = i % 2;
+    ind.evaluated = i % 2 == 1;
+    if (ind.evaluated) {
+      ind.fitness = -0.5 * static_cast<double>(i);
+      ind.objectives = {0.5, std::numeric_limits<double>::quiet_NaN()};
+    }
+    s.pop.push_back(ind);
+  }
+  s.best = s.pop[3];
+  generation_stats h;
+  h.generation = 3;
+  h.best = 0.25;
+  s.history = {h, h};
+  s.problem_state = {{"tables", {1, 2, 3}}};
+  return s;
+}
+
+TEST(Checkpoint, TextEqualsTheDocument) {
+  const engine_state<real_vector> s = sample_state();
+  const nlohmann::json timing = {{"elapsed_seconds", 1.5}};
+  std::string text;
+  append_checkpoint_text(text, s, 2, timing);
+  EXPECT_EQ(text, make_checkpoint(s, 2, timing).dump());
+  std::string encoded = "old content";
+  encode_checkpoint(encoded, s, 2, timing, "json");
+  EXPECT_EQ(encoded, text + "\n");
+  encode_checkpoint(encoded, s, 2, timing, "cbor");
+  EXPECT_EQ(nlohmann::json::from_cbor(encoded), nlohmann::json::parse(text));
+
+  // With no best yet.
+  engine_state<real_vector> t = sample_state();
+  t.best.reset();
+  text.clear();
+  append_checkpoint_text(text, t, 0, timing);
+  EXPECT_EQ(text, make_checkpoint(t, 0, timing).dump());
+}
+
+TEST(Checkpoint, TextRestoresTheSameState) {
+  const engine_state<real_vector> s = sample_state();
+  const auto d = fresh("restore");
+  std::string written;
+  encode_checkpoint(written, s, 2, {}, "json");
+  write_checkpoint_file(d, s.generation, written, {3, 0, "json"});
+  const nlohmann::json doc = read_checkpoint_document(d / "gen-000004.json", "0123abcd");
+  engine_state<real_vector> back;
+  back.population_size = s.pop.size();
+  EXPECT_EQ(restore_checkpoint(doc, back), 2U);
+  ASSERT_EQ(back.pop.size(), s.pop.size());
+  for (std::size_t i = 0; i < s.pop.size(); ++i) {
+    EXPECT_EQ(back.pop[i].genome, s.pop[i].genome);
+    EXPECT_EQ(back.pop[i].id, s.pop[i].id);
+    EXPECT_EQ(back.pop[i].parents, s.pop[i].parents);
+  }
+  ASSERT_TRUE(back.best.has_value());
+  EXPECT_EQ(back.best->genome, s.best->genome);
+  // A state restored from the text writes the same text again.
+  back.config = s.config;
+  back.config_hash = s.config_hash;
+  back.seed = s.seed;
+  std::string again;
+  encode_checkpoint(again, back, 2, {}, "json");
+  EXPECT_EQ(again, written);
 }
 
 }  // namespace
