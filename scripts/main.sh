@@ -7,5 +7,8 @@ scripts/deps.sh build
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_TESTS=OFF \
   -DGNP_BUILD_BENCH=OFF >/dev/null
 cmake --build build/release --target gnp
-out=runs/flagship-$(date +%Y%m%d-%H%M%S)
-exec build/release/bin/gnp run --out "$out" "$@"
+# A run directory of its own unless the arguments name one.
+for arg in "$@"; do
+  [[ $arg == --out || $arg == --out=* ]] && exec build/release/bin/gnp run "$@"
+done
+exec build/release/bin/gnp run --out "runs/flagship-$(date +%Y%m%d-%H%M%S)" "$@"
