@@ -4,7 +4,10 @@
 # job with an error within 30 s, and the run then resumes from its last complete manifest.
 source "$(dirname "$0")/../cli/lib.bash"
 source "$(dirname "$0")/islands.bash"
-if ! command -v mpirun >/dev/null || ! ldd "$GNP" | grep -q libmpi; then
+# ldd's whole output is read first: `ldd | grep -q` can fail under pipefail when grep exits
+# early and ldd dies of SIGPIPE.
+libs=$(ldd "$GNP")
+if ! command -v mpirun >/dev/null || [[ $libs != *libmpi* ]]; then
   fail "this gnp is built without MPI (-DGNP_WITH_MPI=ON) or mpirun is missing"
 fi
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
