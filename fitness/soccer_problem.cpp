@@ -85,7 +85,7 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   if (o.epsilon) rl.epsilon = *o.epsilon;
   evo::gnp_program program(m_space, genome, rl);
   program.set_stream_key(ctx.stream(tag("soccer.program")).next());
-  soccer_run out = run_episodes_of(program, ctx, o);
+  soccer_run out = run_controller(program, ctx, o);
   if (rl.learning) program.write_back(genome);
   out.node_visits = program.node_visits();
   out.sub_visits = program.sub_visits();
@@ -95,11 +95,6 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
 
 soccer_run soccer_problem::run_controller(sim::controller& controller, const eval_context& ctx,
                                           const soccer_run_options& o) const {
-  return run_episodes_of(controller, ctx, o);
-}
-
-soccer_run soccer_problem::run_episodes_of(sim::controller& controller, const eval_context& ctx,
-                                           const soccer_run_options& o) const {
   sim::episode_runner runner(m_world, m_episode);
   const sim::scenario& sc = o.scenario != nullptr ? *o.scenario : *m_scenario;
   const std::uint64_t episode_seed = ctx.shared_stream(tag("soccer.episodes")).next();

@@ -83,9 +83,6 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   static const schema& param_schema();
 
  private:
-  soccer_run run_episodes_of(sim::controller& controller, const eval_context& ctx,
-                             const soccer_run_options& options) const;
-
   const evo::gnp_space& m_space;
   sim::world_def m_world;
   sim::episode_options m_episode;
