@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -34,6 +35,8 @@ class bound_system {
   /// The index of output `name`; throws `gnp::input_error` at `where` when there is none.
   std::size_t output_index(std::string_view name) const;
   std::size_t output_count() const noexcept { return m_engine->output_count(); }
+  /// The input values the last `evaluate` read (one per input of the system).
+  std::span<const double> last_inputs() const noexcept { return {m_in.data(), m_input_count}; }
   const fuzzy::system& definition() const noexcept { return m_engine->definition(); }
 
   /// Infers every output from the sensors in `obs`; the values stay valid until the next call.

@@ -34,6 +34,10 @@ class flc_controller final : public sim::controller {
     return sim::command::steer(speed == speed ? speed : 0.0, steer == steer ? steer : 0.0);
   }
   sim::controller_ptr clone() const override { return std::make_unique<flc_controller>(*this); }
+  /// The strongest rule of the last `act` by firing degree (weight x condition, as the engine
+  /// computes it), e.g. `rule 12 (0.83): if ball_angle is PS and ... then ...; 4 rules fire`;
+  /// empty when no rule fires. Only meaningful after an `act`.
+  std::string describe_last_action() const override;
 
   const bound_system& system() const noexcept { return m_system; }
 

@@ -1,5 +1,6 @@
 #include "control/fuzzy_rl_controller.hpp"
 
+#include <cstdio>
 #include <utility>
 
 namespace gnp::control {
@@ -54,6 +55,24 @@ void fuzzy_rl_controller::learn(const sim::observation& next, double reward) {
   std::swap(m_firing, m_next_firing);
   m_cached = true;
   m_cached_step = next.step;
+}
+
+std::string fuzzy_rl_controller::describe_last_action() const {
+  const auto phi = m_fql.firing();
+  const auto chosen = m_fql.chosen();
+  std::size_t best = phi.size();
+  std::size_t firing = 0;
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    if (!(phi[i] > 0.0)) continue;
+    ++firing;
+    if (best == phi.size() || phi[i] > phi[best]) best = i;
+  }
+  if (best == phi.size() || best >= chosen.size()) return {};
+  char strength[32];
+  std::snprintf(strength, sizeof strength, "%.2f", phi[best]);
+  return "rule " + m_partition.rule_name(best) + " (phi " + strength + ") chose " +
+         m_actions->name(chosen[best]) + "; " + std::to_string(firing) +
+         (firing == 1 ? " rule fires" : " rules fire");
 }
 
 void fuzzy_rl_controller::end_episode(const sim::observation&) {

@@ -54,6 +54,9 @@ class fuzzy_rl_controller final : public sim::controller {
   nlohmann::json to_json() const override { return m_fql.save(); }
   /// Throws `gnp::input_error` at `state.…` for a table of another shape; unchanged on error.
   void from_json(const nlohmann::json& state) override { m_fql.load(state, "state"); }
+  /// The strongest firing rule of the last `act` and its chosen action, e.g. `rule ball_angle
+  /// is PS (phi 0.73) chose steering PL1; 2 rules fire`; empty before any `act`.
+  std::string describe_last_action() const override;
 
   rl_mode mode() const noexcept { return m_mode; }
   void set_mode(rl_mode m) noexcept { m_mode = m; }

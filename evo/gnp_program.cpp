@@ -152,7 +152,10 @@ void gnp_program::sarsa(std::uint32_t next_sub) noexcept {
   m_pending_reward = 0.0;
 }
 
-sim::command gnp_program::act(const sim::observation& obs) {
+// One loop for both entry points; the unobserved instantiation compiles to the same code as a
+// loop that never heard of observers (checked with callgrind on gnp_bench_gnp).
+template <bool observed>
+sim::command gnp_program::run_step(const sim::observation& obs, node_observer* observer) {
   std::uint32_t spent = 0;
   for (std::uint32_t executed = 0;; ++executed) {
     if (executed >= m_exec.max_nodes_per_step) {
@@ -163,6 +166,7 @@ sim::command gnp_program::act(const sim::observation& obs) {
     const std::uint32_t s = choose(n);
     ++m_node_visits[m_current];
     ++m_sub_visits[s];
+    if constexpr (observed) observer->on_node(m_current, s - n.first_sub);
     if (m_rl.learning) sarsa(s);
     const c_sub& sub = m_subs[s];
     if (n.type == node_type::judgment) {
@@ -175,6 +179,14 @@ sim::command gnp_program::act(const sim::observation& obs) {
     if (spent >= m_exec.step_budget) break;
   }
   return m_command;
+}
+
+sim::command gnp_program::act(const sim::observation& obs) {
+  return run_step<false>(obs, nullptr);
+}
+
+sim::command gnp_program::act_observed(const sim::observation& obs, node_observer& observer) {
+  return run_step<true>(obs, &observer);
 }
 
 nlohmann::json gnp_program::to_json() const {

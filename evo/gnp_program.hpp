@@ -83,6 +83,19 @@ class gnp_program final : public sim::controller {
 
   /// The node the next step starts at.
   std::uint32_t current_node() const noexcept { return m_current; }
+
+  /// Sees every node the program executes, for traces and replays.
+  class node_observer {
+   public:
+    virtual ~node_observer() = default;
+    /// Node `node` ran with its sub-node `sub` (0 for a node of one sub-node) during the step,
+    /// before the step's command is returned; nodes arrive in execution order.
+    virtual void on_node(std::uint32_t node, std::uint32_t sub) = 0;
+  };
+  /// The same step as `act`, telling `observer` every node it executes. A separate entry point,
+  /// so `act`, which evaluation runs, is the same code as without observers.
+  sim::command act_observed(const sim::observation& obs, node_observer& observer);
+
   const std::vector<double>& q_values() const noexcept { return m_q; }
   const rl_options& rl() const noexcept { return m_rl; }
 
@@ -103,6 +116,8 @@ class gnp_program final : public sim::controller {
     double param;
   };
 
+  template <bool observed>
+  sim::command run_step(const sim::observation& obs, node_observer* observer);
   std::uint32_t choose(const c_node& n) noexcept;
   std::uint32_t branch(const c_sub& s, const sim::observation& obs) noexcept;
   void sarsa(std::uint32_t next_sub) noexcept;

@@ -7,9 +7,10 @@ build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohma
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev)
 # fuzzylite is the test and benchmark oracle only; clang-format checks the sources; Open MPI
 # builds and runs the MPI island transport (the main build does not need it); matplotlib draws
-# the report figures in the quick experiment-suite test.
+# the report figures in the quick experiment-suite test; Chromium with its driver and Selenium
+# open `gnp replay` pages in the browser test (tests/replay/replay_browser.sh).
 test_packages=(fuzzylite libfuzzylite-dev clang-format python3 libopenmpi-dev openmpi-bin
-  python3-matplotlib)
+  python3-matplotlib chromium chromium-driver python3-selenium)
 
 wanted=("${build_packages[@]}")
 if [[ ${1:-build} == test ]]; then wanted+=("${test_packages[@]}"); fi

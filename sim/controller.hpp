@@ -26,6 +26,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -76,6 +77,12 @@ class controller {
 
   /// An independent deep copy, for use by another thread.
   virtual std::unique_ptr<controller> clone() const = 0;
+
+  /// What the last `act` chose, in words, for traces and replays: the strongest fired rule of a
+  /// fuzzy controller, the chosen action of a learner. Empty when the controller has nothing to
+  /// add to its command (the default). Called after `act`, never by evaluation, so it may be
+  /// slow and allocate.
+  virtual std::string describe_last_action() const { return {}; }
 
   /// The learned state (Q-tables, trained weights) as JSON; null for a controller that learns
   /// nothing.

@@ -1,6 +1,7 @@
 #include "sim/trace.hpp"
 
 #include <cstdio>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -40,11 +41,22 @@ std::string event_names(const step_events& e) {
   return out;
 }
 
-trace_writer::trace_writer(std::ostream& out, trace_format format) : m_out(out), m_format(format) {
-  if (m_format == trace_format::csv)
+trace_writer::trace_writer(std::ostream& out, trace_format format, const trace_header& header)
+    : m_out(out), m_format(format) {
+  if (m_format == trace_format::csv) {
     m_out << csv_header;
-  else
-    m_out << "{\"format\":\"gnp-sim-trace\",\"version\":1,\"records\":[";
+    return;
+  }
+  m_out << "{\"format\":\"gnp-sim-trace\",\"version\":" << trace_format_version;
+  const std::pair<const char*, const nlohmann::json*> members[] = {
+      {"world", &header.world},
+      {"episode", &header.episode},
+      {"scenario", &header.scenario},
+      {"controller", &header.controller},
+      {"seed", &header.seed}};
+  for (const auto& [key, value] : members)
+    if (!value->is_null()) m_out << ",\n\"" << key << "\":" << value->dump();
+  m_out << ",\n\"records\":[";
 }
 
 trace_writer::~trace_writer() {
@@ -58,6 +70,8 @@ trace_format trace_writer::format_for(const std::string& file, const std::string
 }
 
 void trace_writer::start(std::uint64_t episode, const observation& first) {
+  // Nodes run before an episode starts (none, normally) belong to no step.
+  m_nodes.clear();
   write(episode, nullptr, nullptr, first);
 }
 
@@ -66,10 +80,18 @@ void trace_writer::record(std::uint64_t episode, const command& cmd, const wheel
   write(episode, &cmd, &target, after);
 }
 
+void trace_writer::end_episode(const episode_metrics& m) {
+  if (m_format == trace_format::json) m_episodes.push_back(to_json(m));
+}
+
 void trace_writer::finish() {
   if (m_finished) return;
   m_finished = true;
-  if (m_format == trace_format::json) m_out << "\n]}\n";
+  if (m_format == trace_format::json) {
+    m_out << "\n]";
+    if (!m_episodes.empty()) m_out << ",\n\"episodes\":" << m_episodes.dump();
+    m_out << "}\n";
+  }
   m_out.flush();
 }
 
@@ -90,6 +112,7 @@ void trace_writer::write(std::uint64_t episode, const command* cmd, const wheel_
                   o.ball_y_m, o.ball_vx_mps, o.ball_vy_mps, o.ball_angle_deg, o.ball_distance_m,
                   o.wall_angle_deg, o.wall_distance_m, o.wall_clearance_m, o.nearest_wall);
     m_out << buf << event_names(o.events) << '\n';
+    m_nodes.clear();
     return;
   }
   nlohmann::json r = {{"episode", episode},
@@ -123,6 +146,14 @@ void trace_writer::write(std::uint64_t episode, const command* cmd, const wheel_
               : nlohmann::json{
                     {"mode", "wheels"}, {"left_mps", cmd->left_mps}, {"right_mps", cmd->right_mps}};
     r["target"] = {{"left_mps", target->left_mps}, {"right_mps", target->right_mps}};
+  }
+  if (!m_nodes.empty()) {
+    r["nodes"] = m_nodes;
+    m_nodes.clear();
+  }
+  if (cmd != nullptr && m_described != nullptr) {
+    std::string action = m_described->describe_last_action();
+    if (!action.empty()) r["action"] = std::move(action);
   }
   m_out << (m_first ? "\n" : ",\n") << r.dump();
   m_first = false;

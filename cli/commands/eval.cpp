@@ -96,23 +96,32 @@ eval_batch resolve_batch(const eval_options& o) {
   return b;
 }
 
-std::vector<sim::episode_metrics> evaluate(const sim::controller& controller, const eval_batch& b,
+std::vector<sim::episode_metrics> evaluate(const controller_source& src, const eval_batch& b,
                                            const eval_options& o) {
+  const sim::controller& controller = *src.controller;
   if (o.trace.empty())
     return sim::run_episodes(b.world, b.options, *b.scenario, controller, o.seed, 0, b.episodes,
                              o.threads);
   const sim::trace_format format = sim::trace_writer::format_for(o.trace);
   std::ofstream file(o.trace);
   if (!file) throw input_error("--trace", "cannot write \"" + o.trace + "\"");
-  sim::trace_writer trace(file, format);
+  sim::trace_writer trace(file, format,
+                          {sim::to_json(b.world),
+                           sim::to_json(b.options),
+                           b.scenario_spec,
+                           {{"spec", src.description}},
+                           o.seed});
   sim::episode_runner runner(b.world, b.options);
   sim::episode_hooks hooks;
   hooks.trace = &trace;
   std::vector<sim::episode_metrics> out;
   for (std::uint64_t i = 0; i < b.episodes; ++i) {
     const sim::controller_ptr c = controller.clone();
+    trace.describe_actions_of(c.get());
     out.push_back(runner.run(*b.scenario, *c, o.seed, i, hooks));
+    trace.end_episode(out.back());
   }
+  trace.describe_actions_of(nullptr);
   trace.finish();
   return out;
 }
@@ -199,7 +208,7 @@ int run_eval(const eval_options& o) {
   if (!o.run.empty()) return run_top_k(o);
   const controller_source src = resolve_controller(o);
   const eval_batch batch = resolve_batch(o);
-  report(src, batch, o, evaluate(*src.controller, batch, o));
+  report(src, batch, o, evaluate(src, batch, o));
   return exit_ok;
 }
 

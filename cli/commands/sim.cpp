@@ -100,14 +100,22 @@ int run_sim(const sim_options& o) {
     const sim::trace_format format = sim::trace_writer::format_for(o.trace);
     std::ofstream file(o.trace);
     if (!file) throw input_error("--trace", "cannot write \"" + o.trace + "\"");
-    sim::trace_writer trace(file, format);
+    sim::trace_writer trace(file, format,
+                            {sim::to_json(world),
+                             sim::to_json(options),
+                             scenario_spec,
+                             {{"spec", controller_spec}},
+                             o.seed});
     sim::episode_runner runner(world, options);
     sim::episode_hooks hooks;
     hooks.trace = &trace;
     for (long long i = 0; i < o.episodes; ++i) {
       const sim::controller_ptr c = controller->clone();
+      trace.describe_actions_of(c.get());
       results.push_back(runner.run(*scenario, *c, o.seed, static_cast<std::uint64_t>(i), hooks));
+      trace.end_episode(results.back());
     }
+    trace.describe_actions_of(nullptr);
     trace.finish();
   } else {
     results = sim::run_episodes(world, options, *scenario, *controller, o.seed, 0,

@@ -27,6 +27,31 @@ TEST(FlcPursuit, SteersTowardsTheBallAndSlowsForSharpTurns) {
   EXPECT_LT(left.speed_mps, ahead.speed_mps);
 }
 
+TEST(FlcPursuit, DescribesTheStrongestRuleOfTheLastStep) {
+  auto c = test::make("flc-pursuit");
+  c->reset({});
+  c->act(test::ball_at(-170.0, 0.05));
+  // Far to the right and very near: only NL x VN (the first rule of the table) fires fully.
+  EXPECT_EQ(
+      c->describe_last_action().rfind(
+          "rule 1 (1.00): if ball_angle is NL and ball_distance is VN then steering is NL", 0),
+      0u)
+      << c->describe_last_action();
+  // 10 degrees at 0.6 m: ZE, PS, M and F all hold 0.5, so four rules fire at 0.5; the first of
+  // them in the table is the one named.
+  c->act(test::ball_at(10.0, 0.6));
+  const std::string ahead = c->describe_last_action();
+  EXPECT_NE(ahead.find("(0.50): if ball_angle is ZE and ball_distance is M then"),
+            std::string::npos)
+      << ahead;
+  EXPECT_NE(ahead.find("; 4 rules fire"), std::string::npos) << ahead;
+  // The description reads what the last act saw, and a clone describes its own last act.
+  auto d = c->clone();
+  EXPECT_EQ(d->describe_last_action(), ahead);
+  d->act(test::ball_at(-170.0, 0.05));
+  EXPECT_EQ(c->describe_last_action(), ahead);
+}
+
 TEST(FlcPursuit, ClonesActTheSame) {
   auto a = test::make("flc-pursuit");
   auto b = a->clone();

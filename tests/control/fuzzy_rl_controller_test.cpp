@@ -49,6 +49,25 @@ TEST(FuzzyRl, SteeringIsTheFiringWeightedAction) {
   EXPECT_DOUBLE_EQ(cmd.speed_mps, 0.8);
 }
 
+TEST(FuzzyRl, DescribesTheStrongestRuleAndItsChosenAction) {
+  auto c = test::make("fuzzy-rl");
+  auto& frl = dynamic_cast<fuzzy_rl_controller&>(*c);
+  c->reset({});
+  EXPECT_EQ(c->describe_last_action(), "");
+  rl::fuzzy_q_table& t = const_cast<rl::fuzzy_q_table&>(frl.learner().table());
+  for (std::size_t i = 0; i < t.rules(); ++i)
+    t.q(i, i) = 1.0;
+  // 10 degrees: PS (rule 4) fires 2/3, ZE (rule 3) 1/3; rule 4 picks candidate 4.
+  c->act(test::ball_at(10.0, 0.5));
+  EXPECT_EQ(c->describe_last_action(), "rule " + frl.partition().rule_name(4) +
+                                           " (phi 0.67) chose " + frl.actions().name(4) +
+                                           "; 2 rules fire");
+  c->act(test::ball_at(-90.0, 0.5));
+  EXPECT_EQ(c->describe_last_action(), "rule " + frl.partition().rule_name(0) +
+                                           " (phi 1.00) chose " + frl.actions().name(0) +
+                                           "; 1 rule fires");
+}
+
 TEST(FuzzyRl, LearnsOnlineStateRoundTripsAndClonesAreIndependent) {
   auto c = test::make(learning("fuzzy-rl"));
   const auto before = c->to_json();

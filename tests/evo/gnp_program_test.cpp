@@ -282,5 +282,49 @@ TEST(GnpProgram, AControlledStepAllocatesNothing) {
   EXPECT_EQ(g_allocations.load(), before);
 }
 
+/// What a node observer saw: (node, sub-node) in order.
+struct node_recorder final : gnp_program::node_observer {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> seen;
+  void on_node(std::uint32_t node, std::uint32_t sub) override { seen.push_back({node, sub}); }
+};
+using node_list = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+TEST(GnpProgram, TheNodeObserverSeesEveryExecutedNodeInOrder) {
+  const gnp_space s = space_from(k_library);
+  gnp_program p(s, steering());
+  gnp_program plain(s, steering());
+  node_recorder r;
+  p.reset({});
+  plain.reset({});
+  const double angles[] = {0.0, 40.0, -100.0};
+  const node_list expected[] = {{{1, 0}, {2, 0}}, {{1, 0}, {3, 0}}, {{1, 0}, {4, 0}}};
+  for (int i = 0; i < 3; ++i) {
+    r.seen.clear();
+    // Observed or not, the program does the same.
+    EXPECT_EQ(p.act_observed(ball_at(angles[i]), r), plain.act(ball_at(angles[i])));
+    EXPECT_EQ(r.seen, expected[i]) << angles[i];
+    EXPECT_EQ(p.current_node(), plain.current_node());
+  }
+  EXPECT_EQ(p.node_visits(), plain.node_visits());
+  // Observed and plain steps mix: the program keeps its place.
+  r.seen.clear();
+  p.act(ball_at(40.0));
+  p.act_observed(ball_at(40.0), r);
+  EXPECT_EQ(r.seen, (node_list{{1, 0}, {3, 0}}));
+}
+
+TEST(GnpProgram, TheNodeObserverGetsTheChosenSubNode) {
+  gnp_space s(nlohmann::json::parse(k_two));
+  rl_options rl;
+  rl.epsilon = 0.0;
+  gnp_genome g = two_choices();
+  g.nodes[2].subs[1].q = 2.0;  // stop is now the greedy choice
+  gnp_program p(s, g, rl);
+  node_recorder r;
+  p.reset({});
+  EXPECT_EQ(p.act_observed(ball_at(0.0), r), sim::command::stop());
+  EXPECT_EQ(r.seen, (node_list{{1, 0}, {2, 1}}));
+}
+
 }  // namespace
 }  // namespace gnp::evo
