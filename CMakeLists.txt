@@ -27,6 +27,8 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Header-only Boost.Math: the Student t distribution of the hypothesis tests in compare/.
+find_package(Boost 1.74 REQUIRED)
 
 # Order follows the dependency direction of the layout: a folder only uses folders above it.
 add_subdirectory(core)
@@ -42,7 +44,7 @@ if(GNP_WITH_MPI)
                               INCLUDE_DIRECTORIES "${MPI_CXX_INCLUDE_DIRS}")
   target_link_libraries(gnp_core PUBLIC $<LINK_ONLY:MPI::MPI_CXX>)
 endif()
-foreach(folder fuzzy rl sim control evo fitness)
+foreach(folder fuzzy rl sim control evo fitness soccer compare)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

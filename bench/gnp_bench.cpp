@@ -8,9 +8,9 @@
 
 #include "core/json_io.hpp"
 #include "evo/gnp_program.hpp"
-#include "fitness/soccer_problem.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
+#include "soccer/soccer_problem.hpp"
 
 namespace {
 
@@ -59,13 +59,13 @@ BENCHMARK(BM_gnp_control_step);
 void BM_gnp_rl_controlled_step(benchmark::State& state) {
   const nlohmann::json resolved_problem =
       problem_registry<evo::gnp_genome>().resolve(config().at("problem"), "problem");
-  const fitness::soccer_problem prob(resolved_problem.at("params"), space());
+  const soccer::soccer_problem prob(resolved_problem.at("params"), space());
   evo::gnp_genome g = genome();
   std::uint64_t steps = 0;
   std::uint64_t generation = 0;
   for (auto _ : state) {
     const eval_context ctx{1, generation++, 0, tag("evaluate")};
-    const fitness::soccer_run run = prob.run(g, ctx);
+    const soccer::soccer_run run = prob.run(g, ctx);
     for (const auto& e : run.episodes)
       steps += e.steps;
     benchmark::DoNotOptimize(run.result.fitness);

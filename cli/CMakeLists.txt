@@ -12,7 +12,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 list(APPEND cli_sources ${CMAKE_CURRENT_BINARY_DIR}/default_config.cpp)
-gnp_add_folder_library(cli SOURCES ${cli_sources} DEPENDS core fuzzy rl sim control evo fitness
+gnp_add_folder_library(cli SOURCES ${cli_sources} DEPENDS core fuzzy rl sim control evo fitness soccer compare
                        LINKS CLI11::CLI11)
 
 add_executable(gnp main.cpp)

@@ -27,16 +27,6 @@ nlohmann::json resolve_config_from(const nlohmann::json& raw, const std::string&
   }
 }
 
-void prepare_run_directory(const std::filesystem::path& dir) {
-  if (std::filesystem::exists(dir / "config.json") || std::filesystem::exists(dir / "checkpoints"))
-    throw input_error("--out", dir.string() +
-                                   " already holds a run; continue it with `gnp resume " +
-                                   dir.string() + "` or choose another directory");
-  std::error_code ec;
-  std::filesystem::create_directories(dir / "checkpoints", ec);
-  if (ec) throw input_error("--out", "cannot create " + dir.string() + ": " + ec.message());
-}
-
 std::filesystem::path default_run_directory() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};

@@ -1,6 +1,7 @@
 #pragma once
-// Helpers shared by `gnp run`, `gnp resume` and `gnp config`: the embedded default config,
-// loading and resolving configs, and preparing run directories.
+// Helpers shared by `gnp run`, `gnp resume` and `gnp config`: the embedded default config and
+// loading and resolving configs. Making and continuing run directories is
+// soccer::run_or_resume (soccer/run_directory.hpp), which `gnp compare` shares.
 
 #include <filesystem>
 #include <optional>
@@ -20,9 +21,6 @@ nlohmann::json load_config(const std::string& file);
 
 /// Resolves a config, putting `where` (the file) in front of field errors.
 nlohmann::json resolve_config_from(const nlohmann::json& raw, const std::string& where);
-
-/// Creates a new run directory; refuses one that already holds a run.
-void prepare_run_directory(const std::filesystem::path& dir);
 
 /// "runs/run-20261212-071500"
 std::filesystem::path default_run_directory();

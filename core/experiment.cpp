@@ -1,6 +1,7 @@
 #include "core/experiment.hpp"
 
 #include <sstream>
+#include <vector>
 
 #include "core/after_run.hpp"
 #include "core/error.hpp"
@@ -18,6 +19,19 @@ std::map<std::string, const experiment_kind*>& experiment_kinds() {
 void add_experiment_kind(const std::string& genome_id, const experiment_kind* kind) {
   if (!experiment_kinds().emplace(genome_id, kind).second)
     throw std::logic_error("genome kind '" + genome_id + "' registered twice");
+}
+
+namespace {
+
+std::map<std::string, std::vector<config_preparer>>& config_preparers() {
+  static std::map<std::string, std::vector<config_preparer>> preparers;
+  return preparers;
+}
+
+}  // namespace
+
+void add_config_preparer(const std::string& genome_id, config_preparer prepare) {
+  config_preparers()[genome_id].push_back(prepare);
 }
 
 namespace {
@@ -106,7 +120,16 @@ nlohmann::json resolve_config(const nlohmann::json& config) {
       known += (known.empty() ? "" : ", ") + id;
     throw input_error("genome.id", "unknown genome kind '" + genome.id + "'; known: " + known);
   }
-  return it->second->resolve(config);
+  const auto prep = config_preparers().find(genome.id);
+  if (prep == config_preparers().end()) return it->second->resolve(config);
+  const nlohmann::json& seed =
+      config.contains("seed") ? config.at("seed") : top_schema().find("seed")->default_value;
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0))
+    return it->second->resolve(config);
+  nlohmann::json prepared = config;
+  for (const config_preparer p : prep->second)
+    prepared = p(std::move(prepared), seed.get<std::uint64_t>());
+  return it->second->resolve(prepared);
 }
 
 std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved) {

@@ -74,7 +74,14 @@ class experiment_kind {
 std::map<std::string, const experiment_kind*>& experiment_kinds();
 void add_experiment_kind(const std::string& genome_id, const experiment_kind* kind);
 
-/// Resolves any config: dispatches on `genome.id`.
+/// A step applied to a raw config of one genome kind before it is resolved, given the run seed
+/// (the config's `seed`, or its default); it returns the config to resolve. Soccer experiments
+/// use one to derive the training seeds of their trained node models from the run seed
+/// (soccer/trained_nodes.hpp). A config whose seed is not a valid seed is left to `resolve`.
+using config_preparer = nlohmann::json (*)(nlohmann::json config, std::uint64_t seed);
+void add_config_preparer(const std::string& genome_id, config_preparer prepare);
+
+/// Resolves any config: dispatches on `genome.id` (after the kind's config preparers).
 nlohmann::json resolve_config(const nlohmann::json& config);
 std::unique_ptr<experiment> make_experiment(const nlohmann::json& resolved);
 

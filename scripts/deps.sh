@@ -4,12 +4,13 @@
 set -euo pipefail
 
 build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohmann-json3-dev
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev)
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev)
 # fuzzylite is the test and benchmark oracle only; clang-format checks the sources; Open MPI
 # builds and runs the MPI island transport (the main build does not need it); matplotlib draws
-# the report figures in the quick experiment-suite test.
+# the report figures in the quick experiment-suite test; SciPy gives the reference values the
+# hypothesis tests of compare/ are checked against.
 test_packages=(fuzzylite libfuzzylite-dev clang-format python3 libopenmpi-dev openmpi-bin
-  python3-matplotlib)
+  python3-matplotlib python3-scipy)
 
 wanted=("${build_packages[@]}")
 if [[ ${1:-build} == test ]]; then wanted+=("${test_packages[@]}"); fi

@@ -5,6 +5,10 @@
 #   bash tools/make_report.sh [extra gnp compare flags, e.g. --seeds 3]
 # GNP (default build/release/bin/gnp, built when missing) and THREADS (default 0: all cores)
 # may be set in the environment.
+#
+# What the tables and figures need is committed (report/.gitignore says what is not: the
+# per-method-seed runs, models, curves and traces, regenerated here). On a fresh clone this
+# therefore makes every method-seed again, about an hour on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${GNP:-build/release/bin/gnp}
@@ -16,4 +20,13 @@ fi
 "$B" compare --config configs/compare.json --out report --threads "${THREADS:-0}" "$@"
 /usr/bin/python3 tools/plot_report.py report --gnp "$B"
 /usr/bin/python3 tools/readme_results.py report/README.md README.md
+
+# The committed part of report/ must stay small: everything git would keep there.
+bytes=$( (git ls-files report; git ls-files --others --exclude-standard report) | sort -u |
+  while read -r f; do [[ -f $f ]] && stat -c %s "$f"; done | awk '{s += $1} END {print s + 0}')
+echo "report/: $((bytes / 1024)) KiB to commit (limit 10 MiB)"
+if ((bytes > 10 * 1024 * 1024)); then
+  echo "make_report: the committed part of report/ exceeds 10 MiB; extend report/.gitignore" >&2
+  exit 1
+fi
 echo "report/ and the README's Results tables are up to date"

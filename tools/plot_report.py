@@ -210,13 +210,17 @@ def evolution_figures(report, methods, out_dir, written):
         return any((s.get("id") if isinstance(s, dict) else s) == "hill_climb"
                    for s in config.get("pipeline", []))
 
+    # A method with hill-climbing beside those that differ from it in the pipeline only (the
+    # same genome space and problem): gnp-frl and gnp-frl-no-hc, not gnp-walls and gnp.
     pairs = []
     for m, seeds, config in runs:
         if not has_hill_climb(config):
             continue
         partners = [(pm, ps) for pm, ps, pc in runs
-                    if not has_hill_climb(pc) and pc.get("genome") == config.get("genome")]
-        pairs.append(((m, seeds), partners))
+                    if not has_hill_climb(pc) and pc.get("genome") == config.get("genome")
+                    and pc.get("problem") == config.get("problem")]
+        if partners:
+            pairs.append(((m, seeds), partners))
     if not pairs:
         print("plot_report: no evolved method with hill-climbing, no top-3 figure")
         return

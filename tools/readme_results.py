@@ -5,6 +5,10 @@ usage: readme_results.py REPORT_README README
 The README marks the places with HTML comments, each pair enclosing what is replaced:
   <!-- results:made-by -->...<!-- /results:made-by -->   the report's "Made by" line
   <!-- results:table -->...<!-- /results:table -->       "All test scenarios together"
+  <!-- results:significance -->...<!-- /results:significance -->
+                                                        "Which differences are significant":
+                                                        its introduction, the combined-fitness
+                                                        table and the summary list
   <!-- results:features -->...<!-- /results:features --> "Features"
 Exit status 1 naming a missing marker or report section.
 """
@@ -17,6 +21,18 @@ def section(report, title):
     if not m:
         sys.exit(f"readme_results: no section '## {title}' in the report")
     return m.group(1).strip()
+
+
+def significance(report):
+    body = section(report, "Which differences are significant")
+    intro = body.split("\n### ", 1)[0].strip()
+    fitness = re.search(r"^### combined fitness\n(.*?)(?=^### |^In the tables above|\Z)", body,
+                        re.M | re.S)
+    summary = re.search(r"^In the tables above.*", body, re.M | re.S)
+    if not fitness or not summary:
+        sys.exit("readme_results: the significance section has no fitness table or summary")
+    return "\n\n".join([intro, "Combined fitness:", fitness.group(1).strip(),
+                        summary.group(0).strip()])
 
 
 def replace(text, name, body):
@@ -35,6 +51,7 @@ def main():
         sys.exit("readme_results: no 'Made by' line in the report")
     readme = replace(readme, "made-by", made_by)
     readme = replace(readme, "table", section(report, "All test scenarios together"))
+    readme = replace(readme, "significance", significance(report))
     readme = replace(readme, "features", section(report, "Features"))
     with open(sys.argv[2], "w") as f:
         f.write(readme)

@@ -1,17 +1,19 @@
 // `gnp compare --config FILE --out DIR [--seeds S] [--threads N] [--quick] [--quiet]`: the
-// experiment suite (fitness/compare.hpp): every method over the seeds, tested on the same
-// starts, summarised with 95% confidence intervals in DIR/summary.csv, summary.json and
-// README.md. Finished method-seeds are kept, so an interrupted suite continues where it stopped.
+// experiment suite (compare/): every method over the seeds, tested on the same starts,
+// summarised with 95% confidence intervals and significance tests in DIR/summary.csv,
+// comparisons.csv, summary.json and README.md. Finished method-seeds are kept, so an interrupted
+// suite continues where it stopped.
 
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "cli/command.hpp"
+#include "compare/compare_config.hpp"
+#include "compare/run.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
-#include "fitness/compare.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -29,12 +31,12 @@ int compare(const compare_options& o) {
   if (o.out.empty()) throw input_error("--out", "is required: the report directory");
   if (o.threads < 0)
     throw input_error("--threads", "must be >= 0, got " + std::to_string(o.threads));
-  fitness::compare_config config =
-      fitness::compare_config::from_json(read_json_file(o.config), o.config);
+  gnp::compare::compare_config config =
+      gnp::compare::compare_config::from_json(read_json_file(o.config), o.config);
   if (o.seeds) config.set_seed_count(*o.seeds);
   if (o.quick) config = config.with_quick();
 
-  fitness::compare_options run;
+  gnp::compare::compare_options run;
   run.out = o.out;
   run.threads = o.threads;
   run.quiet = o.quiet;
@@ -43,7 +45,7 @@ int compare(const compare_options& o) {
                 (o.seeds ? " --seeds " + std::to_string(*o.seeds) : "") +
                 (o.quick ? " --quick" : "");
   install_stop_handlers();
-  const int status = fitness::run_compare(config, run, std::cerr);
+  const int status = gnp::compare::run_compare(config, run, std::cerr);
   if (status == 0) std::cout << "report written to " << o.out << "/README.md\n";
   return status;
 }

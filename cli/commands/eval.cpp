@@ -1,12 +1,15 @@
 // `gnp eval --controller ID | --model FILE [--online] [--scenario ID] [--episodes N] [--steps N]
 //           [--seed S] [--trace FILE] [--json] [--world FILE] [--on-reach respawn|end]
 //           [--threads N]`
-// `gnp eval RUN [--top K] [--scenario ID] [--episodes N] [--online] [--json] [--threads N]`
+// `gnp eval RUN [--top K] [--scenario ID] [--episodes N] [--seed S] [--online] [--json]
+//           [--threads N]`
 //
 // Evaluates a controller over a batch of episodes and reports the metrics averaged over them
 // (see sim/metrics.hpp for the definitions). The default scenario is the held-out `test-set`,
 // one episode per start. With a run directory, the K fittest individuals of its newest
-// checkpoint are tested on the same episodes (fitness/run_evaluation.hpp).
+// checkpoint are tested on the test battery (soccer/test_battery.hpp) with the run's seed (or
+// --seed) as the test seed: what the run's after-run test and `gnp compare` measure
+// (soccer/run_evaluation.hpp).
 //
 // The controller path is laid out in three steps: `resolve_controller` (a registered id or a
 // trained model file), `evaluate` (runs the batch) and `report` (prints it).
@@ -16,16 +19,17 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
 #include "control/model.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
-#include "fitness/run_evaluation.hpp"
 #include "sim/controller.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
+#include "soccer/run_evaluation.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -42,7 +46,7 @@ struct eval_options {
   std::string on_reach = "respawn";
   long long episodes = 0;  ///< 0: one per start of a fixed scenario, else 20
   long long steps = 3600;
-  unsigned long long seed = 1;
+  std::optional<unsigned long long> seed;  ///< null: 1, or with a run directory the run's
   int threads = 0;
   bool json = false;
 };
@@ -99,8 +103,8 @@ eval_batch resolve_batch(const eval_options& o) {
 std::vector<sim::episode_metrics> evaluate(const sim::controller& controller, const eval_batch& b,
                                            const eval_options& o) {
   if (o.trace.empty())
-    return sim::run_episodes(b.world, b.options, *b.scenario, controller, o.seed, 0, b.episodes,
-                             o.threads);
+    return sim::run_episodes(b.world, b.options, *b.scenario, controller, o.seed.value_or(1), 0,
+                             b.episodes, o.threads);
   const sim::trace_format format = sim::trace_writer::format_for(o.trace);
   std::ofstream file(o.trace);
   if (!file) throw input_error("--trace", "cannot write \"" + o.trace + "\"");
@@ -111,7 +115,7 @@ std::vector<sim::episode_metrics> evaluate(const sim::controller& controller, co
   std::vector<sim::episode_metrics> out;
   for (std::uint64_t i = 0; i < b.episodes; ++i) {
     const sim::controller_ptr c = controller.clone();
-    out.push_back(runner.run(*b.scenario, *c, o.seed, i, hooks));
+    out.push_back(runner.run(*b.scenario, *c, o.seed.value_or(1), i, hooks));
   }
   trace.finish();
   return out;
@@ -129,15 +133,15 @@ void report(const controller_source& src, const eval_batch& b, const eval_option
                               {"scenario", b.scenario_spec},
                               {"world", sim::to_json(b.world)},
                               {"episode", sim::to_json(b.options)},
-                              {"seed", o.seed},
+                              {"seed", o.seed.value_or(1)},
                               {"summary", summary},
                               {"per_episode", per_episode}});
     return;
   }
   std::cout << "controller " << src.description.dump() << "\nscenario " << b.scenario_spec.dump()
             << "\n"
-            << b.episodes << " episodes of " << b.options.steps << " steps, seed " << o.seed
-            << "; means per episode:\n";
+            << b.episodes << " episodes of " << b.options.steps << " steps, seed "
+            << o.seed.value_or(1) << "; means per episode:\n";
   const char* keys[] = {"balls_reached", "mean_time_to_reach_s", "mean_abs_ball_angle_deg",
                         "wall_contacts", "wall_contact_steps",   "close_to_wall_steps",
                         "ball_contacts", "mean_speed_mps",       "reversals",
@@ -161,13 +165,14 @@ int run_top_k(const eval_options& o) {
   if (o.top < 1) throw input_error("--top", "must be >= 1, got " + std::to_string(o.top));
   if (o.episodes < 0)
     throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
-  fitness::top_k_options opts;
+  soccer::top_k_options opts;
   opts.k = static_cast<std::size_t>(o.top);
   opts.scenario = plugin_flag(o.scenario, "--scenario");
   if (o.episodes > 0) opts.episodes = static_cast<std::size_t>(o.episodes);
+  opts.seed = o.seed;
   opts.online = o.online;
   opts.threads = o.threads;
-  const fitness::top_k_result r = fitness::evaluate_top_k(o.run, opts);
+  const soccer::top_k_result r = soccer::evaluate_top_k(o.run, opts);
   const nlohmann::json j = r.to_json();
   if (o.json) {
     std::cout << dump_pretty(j);
@@ -175,7 +180,8 @@ int run_top_k(const eval_options& o) {
   }
   std::cout << "run " << o.run << ", checkpoint " << r.checkpoint.filename().string()
             << " (generation " << r.generation << "), scenario " << r.scenario.dump() << ", "
-            << r.episodes << " episodes" << (o.online ? ", learning online" : "") << "\n";
+            << r.episodes << " episodes, test seed " << r.seed
+            << (o.online ? ", learning online" : "") << "\n";
   std::printf("  %4s %14s %12s %12s %10s %12s %12s %12s\n", "rank", "id", "train fit", "test fit",
               "balls", "mean|angle|", "close steps", "wall hits");
   for (const auto& row : j.at("rows")) {
@@ -218,7 +224,9 @@ int run_eval(const eval_options& o) {
                  app.add_option("--episodes", o->episodes,
                                 "episodes (default: one per test-set start, else 20)");
                  app.add_option("--steps", o->steps, "control steps per episode (default 3600)");
-                 app.add_option("--seed", o->seed, "run seed (default 1)");
+                 app.add_option("--seed", o->seed,
+                                "episode seed (default 1; with a run directory, the test seed: "
+                                "default the run's)");
                  app.add_option("--trace", o->trace, "write a per-step trace (.csv or .json)");
                  app.add_option("--world", o->world, "world definition JSON (default: FIRA small)");
                  app.add_option("--on-reach", o->on_reach, "respawn (default) or end")

@@ -16,6 +16,7 @@
 #include "core/islands/mpi_link.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
+#include "soccer/run_directory.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -94,7 +95,8 @@ int run(const run_options& o) {
       raw["islands"]["count"] = session->size();
   }
   const nlohmann::json resolved = resolve_config_from(raw, where);
-  auto exp = make_experiment(resolved);
+  // Built once before any directory exists, so a config the factories refuse leaves none.
+  (void)make_experiment(resolved);
 
   const std::filesystem::path dir =
       o.out.empty() ? default_run_directory() : std::filesystem::path(o.out);
@@ -111,7 +113,7 @@ int run(const run_options& o) {
       std::string problem;
       if (session->rank() == 0) {
         try {
-          prepare_run_directory(dir);
+          soccer::prepare_run_directory(dir);
           write_file_atomic(dir / "config.json", dump_pretty(resolved));
           control::save_models(dir / "models");
           if (!o.quiet)
@@ -128,14 +130,20 @@ int run(const run_options& o) {
                                mpi_resume_command(dir, session->size()));
     });
   }
-  prepare_run_directory(dir);
-  write_file_atomic(dir / "config.json", dump_pretty(resolved));
-  control::save_models(dir / "models");
-  control::set_model_cache_directory(dir / "models");
-  if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
   install_stop_handlers();
-  if (resolved.contains("islands")) return run_islands_in_process(resolved, request);
-  return finish_run(exp->run(request), resolved, request);
+  if (resolved.contains("islands")) {
+    soccer::prepare_run_directory(dir);
+    write_file_atomic(dir / "config.json", dump_pretty(resolved));
+    control::save_models(dir / "models");
+    control::set_model_cache_directory(dir / "models");
+    if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
+    return run_islands_in_process(resolved, request);
+  }
+  soccer::run_or_resume_options start;
+  start.start = soccer::run_start::fresh;
+  start.log = o.quiet ? nullptr : &std::cerr;
+  start.warnings = &std::cerr;
+  return finish_run(soccer::run_or_resume(resolved, request, start), resolved, request);
 }
 
 struct resume_options {
@@ -208,29 +216,13 @@ int resume(const resume_options& o) {
   }
   if (o.islands) throw input_error("--islands", "the run in " + dir.string() + " has no islands");
 
-  auto candidates = list_checkpoints(dir / "checkpoints");
-  for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
-    const auto& file = it->second;
-    nlohmann::json doc;
-    auto exp = make_experiment(resolved);
-    try {
-      doc = read_checkpoint_document(file, hash);
-      if (changed) write_file_atomic(config_file, dump_pretty(resolved));
-      if (!o.quiet)
-        std::cerr << "gnp: resuming " << dir.string() << " from " << file.filename().string()
-                  << "\n";
-      install_stop_handlers();
-      return finish_run(exp->resume(doc, request), resolved, request);
-    } catch (const corrupt_checkpoint& e) {
-      // Keep the unreadable file for inspection, out of the way of the names checkpoints use.
-      std::filesystem::path aside = file;
-      aside += ".corrupt";
-      std::filesystem::rename(file, aside);
-      std::cerr << "gnp: skipping " << file.string() << ": " << e.what() << " (kept as "
-                << aside.filename().string() << ")\n";
-    }
-  }
-  throw input_error((dir / "checkpoints").string(), "no valid checkpoint to resume from");
+  install_stop_handlers();
+  soccer::run_or_resume_options start;
+  start.start = soccer::run_start::resume;
+  start.rewrite_config = changed;
+  start.log = o.quiet ? nullptr : &std::cerr;
+  start.warnings = &std::cerr;
+  return finish_run(soccer::run_or_resume(resolved, request, start), resolved, request);
 }
 
 [[maybe_unused]] const bool registered = [] {

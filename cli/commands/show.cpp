@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "evo/graph_export.hpp"
-#include "fitness/run_evaluation.hpp"
+#include "soccer/run_directory.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -58,14 +58,14 @@ int show(const show_options& o) {
   if (!config.empty()) {
     // Trained node models come from the run's cache beside its config, as in `gnp eval RUN`.
     control::set_model_cache_directory(config.parent_path() / "models");
-    const fitness::soccer_experiment x =
-        fitness::load_soccer_experiment(read_json_file(config), config.string());
+    const soccer::soccer_experiment x =
+        soccer::load_soccer_experiment(read_json_file(config), config.string());
     try {
       x.space->validate(g);
     } catch (const input_error& e) {
       throw e.nested(o.file);
     }
-    fitness::soccer_run_options ro;
+    soccer::soccer_run_options ro;
     ro.learning = false;
     ro.epsilon = 0.0;
     sim::scenario_ptr sc;
@@ -80,7 +80,7 @@ int show(const show_options& o) {
     const std::uint64_t generation =
         doc.contains("generation") ? doc.at("generation").get<std::uint64_t>() : 0;
     const eval_context ctx{x.config.at("seed").get<std::uint64_t>(), generation, 0, tag("show")};
-    const fitness::soccer_run run = x.soccer->run(g, ctx, ro);
+    const soccer::soccer_run run = x.soccer->run(g, ctx, ro);
     visits = evo::visit_counts{run.node_visits, run.sub_visits};
     nlohmann::json objectives = nlohmann::json::object();
     const auto names = x.soccer->objective_names();

@@ -1,11 +1,14 @@
 #pragma once
 // The test of a finished soccer run (after-run step `soccer_test`): the fittest individual of the
-// newest checkpoint and any number of reference controllers, on the same starts of each test
-// scenario, scored by the run's own fitness function in testing mode.
+// newest checkpoint and any number of reference controllers on the test battery
+// (test_battery.hpp) with the run's seed as the test seed, scored by the run's own fitness
+// function in testing mode. The reference rows depend on the run's seed and problem only, not
+// on how long the run lasted; the `best` row is what `gnp eval RUN --top 1` and `gnp compare`
+// measure for the same individual.
 //
 //   "after_run": [{"id": "soccer_test", "params": {
 //       "scenarios": ["test-set", "close-to-wall-1", ...],     default: these five
-//       "episodes": null,            null: each scenario's distinct starts (else the problem's)
+//       "episodes": null,            null: a fixed scenario's distinct starts, else the problem's
 //       "references": [{"name": "fuzzy-rl", "controller": {...}}, ...]}}]
 //
 // Writes RUN/final_test.json and RUN/final_test.csv and prints the table: per controller and
@@ -20,9 +23,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fitness/soccer_problem.hpp"
+#include "soccer/soccer_problem.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 
 struct test_reference {
   std::string name;
@@ -48,7 +51,8 @@ struct test_cell {
 };
 
 struct soccer_test_report {
-  std::uint64_t generation = 0;
+  std::uint64_t seed = 0;        ///< the test seed (the run's)
+  std::uint64_t generation = 0;  ///< of the checkpoint the best came from (not used by the test)
   std::uint64_t best_id = 0;
   double best_training_fitness = 0.0;
   std::vector<test_cell> cells;  ///< controller-major, scenarios in order, then "all"
@@ -63,4 +67,4 @@ struct soccer_test_report {
 soccer_test_report run_soccer_test(const std::filesystem::path& run_dir,
                                    const soccer_test_options& options);
 
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

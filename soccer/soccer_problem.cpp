@@ -1,25 +1,14 @@
-#include "fitness/soccer_problem.hpp"
-
-#include <cmath>
+#include "soccer/soccer_problem.hpp"
 
 #include "core/error.hpp"
 #include "sim/world.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
+
+using fitness::fitness_function_registry;
+using fitness::reward_registry;
 
 namespace {
-
-class scoring_observer final : public sim::step_observer {
- public:
-  explicit scoring_observer(fitness_function& f) : m_f(f) {}
-  void on_step(const sim::observation& before, const sim::command& cmd,
-               const sim::observation& after) override {
-    m_f.observe(before, cmd, after);
-  }
-
- private:
-  fitness_function& m_f;
-};
 
 nlohmann::json default_episode() {
   return {{"steps", 600}};
@@ -85,7 +74,8 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   if (o.epsilon) rl.epsilon = *o.epsilon;
   evo::gnp_program program(m_space, genome, rl);
   program.set_stream_key(ctx.stream(tag("soccer.program")).next());
-  soccer_run out = run_controller(program, ctx, o);
+  soccer_run out = run_episodes(program, ctx.shared_stream(tag("soccer.episodes")).next(),
+                                o.episodes.value_or(m_episodes), o.scenario);
   if (rl.learning) program.write_back(genome);
   out.node_visits = program.node_visits();
   out.sub_visits = program.sub_visits();
@@ -93,46 +83,11 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
   return out;
 }
 
-soccer_run soccer_problem::run_controller(sim::controller& controller, const eval_context& ctx,
-                                          const soccer_run_options& o) const {
-  sim::episode_runner runner(m_world, m_episode);
-  const sim::scenario& sc = o.scenario != nullptr ? *o.scenario : *m_scenario;
-  const std::uint64_t episode_seed = ctx.shared_stream(tag("soccer.episodes")).next();
-  const std::size_t count = o.episodes.value_or(m_episodes);
-  fitness_function_ptr fit = m_fitness->clone();
-  step_reward_ptr reward = m_reward ? m_reward->clone() : nullptr;
-  scoring_observer observer(*fit);
-  sim::episode_hooks hooks;
-  hooks.observer = &observer;
-  hooks.reward = reward.get();
-  soccer_run out;
-  out.episodes.reserve(count);
-  out.scores.reserve(count);
-  const std::size_t n_obj = m_objective_names.size();
-  std::vector<double> sums(n_obj, 0.0);
-  std::vector<std::size_t> defined(n_obj, 0);
-  double total = 0.0;
-  for (std::size_t e = 0; e < count; ++e) {
-    fit->begin();
-    if (reward) reward->begin();
-    out.episodes.push_back(runner.run(sc, controller, episode_seed, e, hooks));
-    episode_score s = fit->finish();
-    if (!std::isfinite(s.score))
-      throw std::runtime_error("fitness function returned a non-finite score");
-    total += s.score;
-    for (std::size_t k = 0; k < n_obj && k < s.objectives.size(); ++k)
-      if (std::isfinite(s.objectives[k])) {
-        sums[k] += s.objectives[k];
-        ++defined[k];
-      }
-    out.scores.push_back(std::move(s));
-  }
-  out.result.fitness = total / static_cast<double>(count);
-  out.result.objectives.resize(n_obj);
-  for (std::size_t k = 0; k < n_obj; ++k)
-    out.result.objectives[k] = defined[k] > 0 ? sums[k] / static_cast<double>(defined[k])
-                                              : std::numeric_limits<double>::quiet_NaN();
-  return out;
+soccer_run soccer_problem::run_episodes(sim::controller& controller, std::uint64_t episode_seed,
+                                        std::size_t count, const sim::scenario* scenario) const {
+  return run_scored_episodes({m_world, m_episode, scenario != nullptr ? *scenario : *m_scenario,
+                              *m_fitness, m_reward.get()},
+                             controller, episode_seed, count);
 }
 
 namespace {
@@ -163,4 +118,4 @@ namespace {
 }();
 }  // namespace
 
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

@@ -1,4 +1,4 @@
-#include "fitness/final_test.hpp"
+#include "soccer/final_test.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -7,11 +7,10 @@
 #include "core/after_run.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
-#include "core/parallel.hpp"
-#include "fitness/run_evaluation.hpp"
-#include "sim/metrics.hpp"
+#include "soccer/run_directory.hpp"
+#include "soccer/test_battery.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 namespace {
 
 nlohmann::json default_scenarios() {
@@ -89,62 +88,25 @@ soccer_test_report run_soccer_test(const std::filesystem::path& run_dir,
   if (loaded.pop.empty()) throw input_error(loaded.checkpoint.string(), "empty population");
   const auto& best = loaded.pop[loaded.order.front()];
   soccer_test_report report;
+  report.seed = x.config.at("seed").get<std::uint64_t>();
   report.generation = loaded.generation;
   report.best_id = best.id;
   report.best_training_fitness = best.fitness;
 
-  std::vector<sim::scenario_ptr> scenarios;
-  std::vector<std::size_t> episodes;
-  for (const auto& ref : o.scenarios) {
-    scenarios.push_back(sim::scenario_registry().create(ref, "scenario", x.soccer->world()));
-    const auto distinct = scenarios.back()->distinct_starts();
-    episodes.push_back(o.episodes.value_or(distinct > 0 ? distinct : x.soccer->episodes()));
-  }
-  // Built once, here, so models they train are trained once; each task drives its own clone.
-  std::vector<sim::controller_ptr> references;
+  const test_battery battery(*x.soccer, o.scenarios, o.episodes, "scenarios");
+  // Built once, here, so models they train are trained once; the battery drives clones.
+  std::vector<sim::controller_ptr> owned;
+  owned.push_back(test_program(*x.space, best.genome, x.soccer->rl(), false));
   for (const auto& r : o.references)
-    references.push_back(sim::controller_registry().create(r.controller, r.name));
-
-  const std::size_t n_ctrl = 1 + references.size();
-  const std::size_t n_sc = scenarios.size();
-  std::vector<soccer_run> runs(n_ctrl * n_sc);
-  const std::uint64_t seed = x.config.at("seed").get<std::uint64_t>();
-  parallel_executor executor(o.threads);
-  executor.for_each(runs.size(), [&](std::size_t task) {
-    const std::size_t c = task / n_sc;
-    const std::size_t s = task % n_sc;
-    soccer_run_options ro;
-    ro.scenario = scenarios[s].get();
-    ro.episodes = episodes[s];
-    ro.learning = false;
-    ro.epsilon = 0.0;
-    // The context of `gnp eval RUN --top 1`: the same starts for every controller.
-    const eval_context ctx{seed, report.generation, 0, tag("eval.top_k")};
-    if (c == 0) {
-      evo::gnp_genome g = best.genome;
-      runs[task] = x.soccer->run(g, ctx, ro);
-    } else {
-      const auto controller = references[c - 1]->clone();
-      runs[task] = x.soccer->run_controller(*controller, ctx, ro);
-    }
-  });
-
-  for (std::size_t c = 0; c < n_ctrl; ++c) {
+    owned.push_back(sim::controller_registry().create(r.controller, r.name));
+  std::vector<const sim::controller*> controllers;
+  for (const auto& c : owned)
+    controllers.push_back(c.get());
+  const auto runs = battery.run(controllers, report.seed, o.threads);
+  for (std::size_t c = 0; c < controllers.size(); ++c) {
     const std::string name = c == 0 ? "best" : o.references[c - 1].name;
-    std::vector<sim::episode_metrics> all;
-    double score_sum = 0.0;
-    for (std::size_t s = 0; s < n_sc; ++s) {
-      const soccer_run& r = runs[c * n_sc + s];
-      test_cell cell{name, o.scenarios[s].at("id").get<std::string>(), r.episodes.size(),
-                     r.result.fitness, sim::summarize(r.episodes)};
-      report.cells.push_back(std::move(cell));
-      all.insert(all.end(), r.episodes.begin(), r.episodes.end());
-      for (const auto& sc : r.scores)
-        score_sum += sc.score;
-    }
-    report.cells.push_back({name, "all", all.size(),
-                            all.empty() ? 0.0 : score_sum / static_cast<double>(all.size()),
-                            sim::summarize(all)});
+    for (const test_scope& scope : battery.scopes(runs[c]))
+      report.cells.push_back({name, scope.scenario, scope.episodes, scope.fitness, scope.metrics});
   }
   return report;
 }
@@ -157,7 +119,8 @@ nlohmann::json soccer_test_report::to_json() const {
                     {"episodes", c.episodes},
                     {"fitness", c.fitness},
                     {"metrics", c.metrics}});
-  return {{"generation", generation},
+  return {{"seed", seed},
+          {"generation", generation},
           {"best_id", best_id},
           {"best_training_fitness", detail::number_or_null(best_training_fitness)},
           {"rows", rows}};
@@ -223,7 +186,8 @@ class soccer_test_step final : public after_run_step {
     write_file_atomic(ctx.dir / "final_test.json", dump_pretty(report.to_json()));
     write_file_atomic(ctx.dir / "final_test.csv", report.to_csv());
     ctx.out << "Test of the fittest individual of generation " << report.generation << " (id "
-            << report.best_id << ") and the references, on the same starts:\n"
+            << report.best_id << ") and the references, on the same starts (test seed "
+            << report.seed << "):\n"
             << report.to_table();
     if (!ctx.quiet)
       std::cerr << "gnp: test written to " << (ctx.dir / "final_test.json").string() << " and "
@@ -247,4 +211,4 @@ class soccer_test_step final : public after_run_step {
 }();
 
 }  // namespace
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

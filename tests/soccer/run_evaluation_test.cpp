@@ -1,4 +1,4 @@
-#include "fitness/run_evaluation.hpp"
+#include "soccer/run_evaluation.hpp"
 
 #include <unistd.h>
 
@@ -6,8 +6,11 @@
 
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
+#include "sim/metrics.hpp"
+#include "soccer/run_directory.hpp"
+#include "soccer/test_battery.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 namespace {
 
 nlohmann::json small_config() {
@@ -53,6 +56,20 @@ TEST(RunEvaluationParallel, TopKOfTheNewestCheckpointOnTheTestSet) {
   o.threads = 1;
   const top_k_result b = evaluate_top_k(dir, o);
   EXPECT_EQ(a.to_json(), b.to_json());
+  // The battery's starts depend on the test seed only: rank 1 scores as the same individual
+  // tested alone, and another test seed brings other starts.
+  EXPECT_EQ(a.seed, 3u);
+  o.k = 1;
+  const top_k_result one = evaluate_top_k(dir, o);
+  EXPECT_EQ(one.rows[0].test.result.fitness, a.rows[0].test.result.fitness);
+  // On a seeded scenario another test seed brings other starts (test-set's are fixed).
+  o.scenario = "close-to-wall-1";
+  const top_k_result seeded = evaluate_top_k(dir, o);
+  o.seed = 4;
+  const top_k_result other = evaluate_top_k(dir, o);
+  EXPECT_EQ(other.seed, 4u);
+  EXPECT_NE(sim::summarize(other.rows[0].test.episodes),
+            sim::summarize(seeded.rows[0].test.episodes));
   const auto j = a.to_json();
   EXPECT_EQ(j.at("rows")[0].at("metrics").at("episodes"), 4);
   EXPECT_TRUE(j.at("rows")[0].at("objectives").contains("mean_abs_ball_angle_deg"));
@@ -61,10 +78,7 @@ TEST(RunEvaluationParallel, TopKOfTheNewestCheckpointOnTheTestSet) {
 
 TEST(RunEvaluation, RefusesWhatIsNotASoccerRun) {
   EXPECT_THROW(evaluate_top_k("/nonexistent-run", {}), input_error);
-  nlohmann::json c = nlohmann::json::parse(R"({"genome": {"id": "real_vector"},
-                                               "problem": {"id": "sphere"}})");
-  EXPECT_THROW(load_soccer_experiment(c, "x.json"), input_error);
 }
 
 }  // namespace
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

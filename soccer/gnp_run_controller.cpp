@@ -1,9 +1,10 @@
-#include "fitness/run_controller.hpp"
+#include "soccer/gnp_run_controller.hpp"
 
 #include "core/error.hpp"
-#include "fitness/run_evaluation.hpp"
+#include "soccer/run_directory.hpp"
+#include "soccer/test_battery.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 
 sim::controller_ptr run_individual_controller(const std::filesystem::path& run_dir,
                                               std::size_t rank, bool online) {
@@ -12,14 +13,8 @@ sim::controller_ptr run_individual_controller(const std::filesystem::path& run_d
   if (rank < 1 || rank > loaded.pop.size())
     throw input_error("rank", "must be in [1, " + std::to_string(loaded.pop.size()) + "], got " +
                                   std::to_string(rank));
-  evo::rl_options rl = x.soccer->rl();
-  if (!online) {
-    rl.learning = false;
-    rl.epsilon = 0.0;
-  }
   // The program copies what it needs from the space, so it outlives the experiment built here.
-  return std::make_unique<evo::gnp_program>(*x.space, loaded.pop[loaded.order[rank - 1]].genome,
-                                            rl);
+  return test_program(*x.space, loaded.pop[loaded.order[rank - 1]].genome, x.soccer->rl(), online);
 }
 
 namespace {
@@ -47,4 +42,4 @@ namespace {
 }();
 }  // namespace
 
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

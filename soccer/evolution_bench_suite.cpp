@@ -15,7 +15,7 @@
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 namespace {
 
 // The experiment of configs/gnp-rl-pursuit.json, used when that file is not found from the
@@ -122,4 +122,4 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
 }();
 
 }  // namespace
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

@@ -19,6 +19,9 @@
 // meet new ones: `reevaluate_each_generation()` is true). The program's own random choices
 // (epsilon-greedy, fuzzy judgments) come from the individual's stream `ctx.stream()`.
 // With learning on, the Q-values learned online are written back into the genome.
+//
+// Tests outside evolution do not use this context: they go through the test battery
+// (test_battery.hpp), whose starts depend on a test seed only.
 
 #include <memory>
 #include <optional>
@@ -31,20 +34,10 @@
 #include "fitness/fitness_function.hpp"
 #include "fitness/reward_function.hpp"
 #include "sim/episode.hpp"
-#include "sim/metrics.hpp"
 #include "sim/scenario.hpp"
+#include "soccer/scored_episodes.hpp"
 
-namespace gnp::fitness {
-
-/// What one evaluation did, for reports and introspection.
-struct soccer_run {
-  evaluation result;
-  std::vector<sim::episode_metrics> episodes;
-  std::vector<episode_score> scores;
-  std::vector<std::uint64_t> node_visits;  ///< per node, summed over the episodes
-  std::vector<std::uint64_t> sub_visits;   ///< per sub-node (node-major order)
-  std::uint64_t guard_trips = 0;
-};
+namespace gnp::soccer {
 
 /// Overrides for a run outside evolution (testing on another scenario, fewer episodes).
 struct soccer_run_options {
@@ -68,10 +61,11 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   soccer_run run(evo::gnp_genome& genome, const eval_context& ctx,
                  const soccer_run_options& options = {}) const;
 
-  /// The same episodes and scoring for any controller (a reference to compare against): with
-  /// the same `ctx` generation and seed, it meets the starts an individual meets.
-  soccer_run run_controller(sim::controller& controller, const eval_context& ctx,
-                            const soccer_run_options& options = {}) const;
+  /// The problem's episodes, scoring and reward on `scenario` (null: the problem's), for any
+  /// controller: `run_scored_episodes` with this problem's world, episode options, fitness
+  /// function and reward.
+  soccer_run run_episodes(sim::controller& controller, std::uint64_t episode_seed,
+                          std::size_t count, const sim::scenario* scenario = nullptr) const;
 
   const sim::world_def& world() const noexcept { return m_world; }
   const sim::episode_options& episode() const noexcept { return m_episode; }
@@ -88,10 +82,10 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   sim::episode_options m_episode;
   std::size_t m_episodes;
   sim::scenario_ptr m_scenario;
-  fitness_function_ptr m_fitness;
-  step_reward_ptr m_reward;
+  fitness::fitness_function_ptr m_fitness;
+  fitness::step_reward_ptr m_reward;
   evo::rl_options m_rl;
   std::vector<std::string> m_objective_names;
 };
 
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

@@ -1,4 +1,4 @@
-#include "fitness/compare.hpp"
+#include "compare/compare_config.hpp"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
-namespace gnp::fitness {
+namespace gnp::compare {
 namespace {
 
 using nlohmann::json;
@@ -37,12 +37,15 @@ std::string error_of(const json& config) {
 
 TEST(CompareConfig, DefaultsFillEverythingButMethodsAndScoring) {
   const compare_config c = compare_config::from_json(base(), "c.json");
-  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(c.seeds.size(), 10u);
+  EXPECT_EQ(c.seeds.back(), 10u);
   ASSERT_EQ(c.scenarios.size(), 5u);
   EXPECT_EQ(c.scenarios[0].at("id"), "test-set");
   EXPECT_EQ(c.scenarios[4].at("id"), "close-to-wall-4");
   EXPECT_EQ(c.traces.size(), 4u);
-  EXPECT_TRUE(c.test_episodes.is_null());
+  EXPECT_FALSE(c.test_episodes);
+  EXPECT_EQ(c.reference, "");
+  EXPECT_TRUE(c.pairs.empty());
   EXPECT_EQ(c.overrides, (json{{"train", json::object()}, {"evolve", json::object()}}));
   EXPECT_EQ(c.scoring_source, "inline");
   EXPECT_EQ(c.scoring_problem.at("params").at("episodes"), 2);
@@ -73,8 +76,10 @@ TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
   }
   const compare_config c = compare_config::from_json(raw, "configs/compare.json");
   EXPECT_EQ(c.scoring_source, "configs/gnp-frl.json");
-  EXPECT_EQ(c.seeds.size(), 5u);
-  EXPECT_GE(c.methods.size(), 8u);
+  EXPECT_EQ(c.seeds.size(), 10u);
+  EXPECT_EQ(c.methods.size(), 13u);
+  EXPECT_EQ(c.reference, "gnp-frl");
+  EXPECT_GE(c.pairs.size(), 3u);
   const json flagship = read_json_file(source("configs/gnp-frl.json"));
   const json& raw_fitness = flagship.at("problem").at("params").at("fitness");
   EXPECT_EQ(c.scoring_problem.at("params").at("fitness").at("id"),
@@ -111,11 +116,10 @@ TEST(CompareConfig, BadMethodsNameTheField) {
   json j = base();
   j["methods"][0]["kind"] = "bogus";
   EXPECT_EQ(error_of(j),
-            "c.json: methods[0].kind: unknown method kind 'bogus' (known: controller, train, "
-            "evolve)");
+            "c.json: methods[0].kind: must be one of controller, train, evolve, got \"bogus\"");
   j = base();
   j["methods"][0].erase("kind");
-  EXPECT_NE(error_of(j).find("c.json: methods[0].kind: unknown method kind"), std::string::npos);
+  EXPECT_EQ(error_of(j), "c.json: methods[0].kind: is required");
   j = base();
   j["methods"].push_back({{"name", "t"}, {"kind", "train"}, {"config", "no/such/file.json"}});
   EXPECT_EQ(error_of(j), "c.json: methods[1].config: no such file 'no/such/file.json'");
@@ -133,7 +137,15 @@ TEST(CompareConfig, BadMethodsNameTheField) {
   EXPECT_NE(error_of(j).find("c.json: methods[0].controller.id:"), std::string::npos);
   j = base();
   j["methods"][0]["features"] = {{"speed", "fast"}};
-  EXPECT_NE(error_of(j).find("c.json: methods[0].features.speed: unknown feature"),
+  EXPECT_NE(error_of(j).find("c.json: methods[0].features.speed: unknown key"), std::string::npos);
+  j = base();
+  j["reference"] = "nobody";
+  EXPECT_EQ(error_of(j), "c.json: reference: 'nobody' is not one of the methods");
+  j = base();
+  j["pairs"] = json::array({json::array({"flc", "nobody"})});
+  EXPECT_EQ(error_of(j), "c.json: pairs[0][1]: \"nobody\" is not one of the methods");
+  j["pairs"] = json::array({json::array({"flc"})});
+  EXPECT_NE(error_of(j).find("c.json: pairs[0]: must be a pair of method names"),
             std::string::npos);
   j = base();
   j["methods"] = json::array();
@@ -188,7 +200,7 @@ TEST(CompareConfig, ScoringAndTestAreValidated) {
             std::string::npos);
   j = base();
   j["quick"] = {{"evolve", 3}};
-  EXPECT_EQ(error_of(j), "c.json: quick.evolve: must be a JSON merge patch (an object)");
+  EXPECT_EQ(error_of(j), "c.json: quick.evolve: must be an object, got integer 3");
   j["quick"] = {{"generations", 3}};
   EXPECT_NE(error_of(j).find("c.json: quick.generations:"), std::string::npos);
 }
@@ -200,84 +212,8 @@ TEST(CompareQuick, ShrinksTheScoringAndTheTest) {
   EXPECT_TRUE(q.quick_applied);
   EXPECT_EQ(q.scoring_problem.at("params").at("episode").at("steps"), 120);
   EXPECT_EQ(q.scoring_problem.at("params").at("episodes"), 2);
-  EXPECT_EQ(q.test_episodes, 3);
-}
-
-TEST(CompareQuick, ScalesTheMakeUpAndTheNodeTraining) {
-  const json config = json::parse(R"({
-    "population_size": 300,
-    "genome": {"id": "gnp", "params": {"library": ["ball_angle",
-      {"id": "controller", "name": "n", "params": {"controller": {"id": "trained",
-        "params": {"train": {"steps": 120000, "seed": 1}}}}}]}},
-    "pipeline": [{"id": "evaluate"},
-      {"id": "vary", "params": {"elites": 1, "crossover_offspring": 120, "mutation_offspring": 179}}],
-    "stop": {"generations": 100000, "max_evaluations": 16500}})");
-  const json quick = json::parse(R"({"train": {}, "scoring": {}, "test_episodes": null,
-    "evolve": {"population_size": 20, "stop": {"generations": 3, "max_evaluations": 0}},
-    "node_training_steps": 500})");
-  const json q = apply_quick_evolve(config, quick);
-  EXPECT_EQ(q.at("population_size"), 20);
-  EXPECT_EQ(q.at("stop").at("generations"), 3);
-  EXPECT_EQ(q.at("stop").at("max_evaluations"), 0);
-  const json& vary = q.at("pipeline").at(1).at("params");
-  EXPECT_EQ(vary.at("elites"), 1);
-  EXPECT_EQ(vary.at("mutation_offspring"), 11);  // 179 of 300, scaled down
-  EXPECT_EQ(vary.at("crossover_offspring"), 8);  // the rest
-  EXPECT_EQ(q.at("genome")
-                .at("params")
-                .at("library")
-                .at(1)
-                .at("params")
-                .at("controller")
-                .at("params")
-                .at("train")
-                .at("steps"),
-            500);
-  const json t =
-      apply_quick_train(json{{"steps", 120000}, {"seed", 4}}, json{{"train", {{"steps", 3000}}}});
-  EXPECT_EQ(t.at("steps"), 3000);
-  EXPECT_EQ(t.at("seed"), 4);
-}
-
-TEST(CompareMetrics, BallsPerMinuteFromThePerEpisodeMeans) {
-  const json scope = {{"fitness", 0.5},
-                      {"metrics",
-                       {{"time_s", 15.0},
-                        {"balls_reached", 2.5},
-                        {"mean_abs_ball_angle_deg", 30.0},
-                        {"mean_time_to_reach_s", nullptr},
-                        {"wall_contacts", 1.0},
-                        {"close_to_wall_steps", 12.0},
-                        {"mean_speed_mps", 0.4}}}};
-  const json cost = {{"evaluations", 100}, {"simulated_steps", 9000}};
-  const std::vector<double> v = scope_values(scope, cost);
-  ASSERT_EQ(v.size(), compare_metrics().size());
-  EXPECT_DOUBLE_EQ(v[0], 10.0);
-  EXPECT_DOUBLE_EQ(v[1], 30.0);
-  EXPECT_TRUE(std::isnan(v[2]));
-  EXPECT_DOUBLE_EQ(v[6], 0.5);
-  EXPECT_DOUBLE_EQ(v[7], 100.0);
-  EXPECT_DOUBLE_EQ(v[8], 9000.0);
-}
-
-TEST(CompareSummary, OneRowPerMethodAndScopeWithMeansAndIntervals) {
-  json j = base();
-  j["test"] = {{"scenarios", {"test-set"}}, {"traces", json::array()}};
-  const compare_config c = compare_config::from_json(j, "c.json");
-  std::vector<std::vector<seed_result>> results(1);
-  for (const double x : {1.0, 3.0}) {
-    seed_result r;
-    r.scopes.emplace_back("all", std::vector<double>(compare_metrics().size(), x));
-    r.scopes.emplace_back("test-set", std::vector<double>(compare_metrics().size(), 2 * x));
-    results[0].push_back(r);
-  }
-  const std::string csv = summary_csv(c, results);
-  EXPECT_EQ(csv.rfind("method,kind,scope,seeds,balls_per_minute_mean,balls_per_minute_ci95,", 0),
-            0u)
-      << csv;
-  EXPECT_NE(csv.find("\nflc,controller,all,2,2,12.706"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\nflc,controller,test-set,2,4,25.41"), std::string::npos) << csv;
+  EXPECT_EQ(q.test_episodes, 3u);
 }
 
 }  // namespace
-}  // namespace gnp::fitness
+}  // namespace gnp::compare

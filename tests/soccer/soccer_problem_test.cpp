@@ -1,11 +1,11 @@
-#include "fitness/soccer_problem.hpp"
+#include "soccer/soccer_problem.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/parallel.hpp"
 #include "evo/gnp_program.hpp"
 
-namespace gnp::fitness {
+namespace gnp::soccer {
 namespace {
 
 const evo::gnp_space& space(bool learning) {
@@ -130,4 +130,4 @@ TEST(SoccerProblem, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace gnp::fitness
+}  // namespace gnp::soccer

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The flagship pipeline on a small version of configs/gnp-frl.json: node models trained and
 # cached by config hash, hill-climbing counted in the budget, byte-identical runs at 1 and 2
-# threads and across resume, and the after-run test of the best against references on the same
-# starts.
+# threads and across resume, and the after-run test of the best against references on the test
+# battery: the same reference rows whatever generation the run stopped at, and the same numbers
+# as `gnp eval RUN --top 1`.
 source "$(dirname "$0")/../cli/lib.bash"
 "$PY" - "$SRC/configs/gnp-frl.json" small.json <<'PYEOF'
 import json, re, sys
@@ -68,15 +69,32 @@ for s in ("test-set", "close-to-wall-1", "all"):
 assert cells[("best", "all")]["episodes"] == 4
 PYEOF
 grep -q "^best  *test-set" A.out || fail "no summary table on standard output"
-# The same test as `gnp eval RUN --top 1`.
-"$GNP" eval A --top 1 --scenario test-set --episodes 2 --json >top.json
-"$PY" - top.json A/final_test.json <<'PYEOF' || fail "gnp eval --top 1 disagrees with the after-run test"
+# The same test as `gnp eval RUN --top 1`, on both scenarios.
+for sc in test-set close-to-wall-1; do
+  "$GNP" eval A --top 1 --scenario $sc --episodes 2 --json >top-$sc.json
+  "$PY" - top-$sc.json A/final_test.json $sc <<'PYEOF' || fail "gnp eval --top 1 disagrees with the after-run test on $sc"
 import json, sys
 top = json.load(open(sys.argv[1]))["rows"][0]
 rows = json.load(open(sys.argv[2]))["rows"]
-best = next(r for r in rows if r["controller"] == "best" and r["scenario"] == "test-set")
+best = next(r for r in rows if r["controller"] == "best" and r["scenario"] == sys.argv[3])
 assert top["test_fitness"] == best["fitness"], (top["test_fitness"], best["fitness"])
+assert top["metrics"] == best["metrics"], (top["metrics"], best["metrics"])
 PYEOF
+done
+cp top-test-set.json top.json
+
+# The reference rows do not depend on how long the run lasted: runs of 2 and 3 generations (the
+# budget lifted) test the references on the same battery and write the same rows.
+for g in 2 3; do
+  "$GNP" run --config small.json --threads 2 --out G$g --quiet --generations $g \
+    --max-evaluations 0 >G$g.out || fail "the $g-generation run failed"
+  [[ $(wc -l <G$g/stats.csv) -eq $((g + 1)) ]] || fail "G$g did not run $g generations"
+  grep -v '^best,' G$g/final_test.csv >G$g.references
+done
+[[ $(wc -l <G2.references) -gt 6 ]] || fail "no reference rows in G2/final_test.csv"
+cmp G2.references G3.references || fail "the reference rows differ between 2 and 3 generations"
+cmp G2.references <(grep -v '^best,' A/final_test.csv) ||
+  fail "the reference rows differ between runs of 2 and of 5 generations"
 
 # A foreign file under a cached model's name is not trusted: it is trained again.
 for f in A/models/fuzzy-rl-avoid-*.json; do echo '{"format": "gnp.model"}' >"$f"; done

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # `gnp compare --quick` on the shipped suite (configs/compare.json) with two seeds: every method
-# is made and tested, the summary has finite confidence intervals, a second invocation redoes
-# nothing and writes the same bytes, another thread count gives the same summary, the figures
-# are drawn, and bad configs exit 2 naming the field.
+# is made and tested, the summary has finite confidence intervals and the significance columns,
+# the flagship row is what `gnp eval RUN --top 1` gives for the same run, a second invocation
+# redoes nothing and writes the same bytes, another thread count gives the same summary, an
+# edited method config redoes that method only, the figures are drawn, and bad configs exit 2
+# naming the field.
 source "$(dirname "$0")/../cli/lib.bash"
 
 # Method configs name their files relative to the source tree, like every shipped config.
@@ -10,7 +12,7 @@ in_src() { (cd "$SRC" && "$@"); }
 
 in_src "$GNP" compare --config configs/compare.json --out "$WORK/r1" --quick --seeds 2 --threads 2 \
   --quiet >/dev/null || fail "gnp compare --quick failed"
-for f in summary.csv summary.json timing.csv README.md; do
+for f in summary.csv summary.json comparisons.csv timing.csv README.md; do
   [[ -s $WORK/r1/$f ]] || fail "no $f"
 done
 
@@ -59,7 +61,44 @@ readme = open(os.path.join(report, "README.md")).read()
 for m in config["methods"]:
     assert m["label"] in readme, m["label"]
 assert "## Features" in readme and "±" in readme
+assert "## Which differences are significant" in readme
+# Every method against the reference in summary.csv; the reference's own columns empty.
+for r in rows:
+    p = r["fitness_welch_p_holm"]
+    if r["method"] == config["reference"]:
+        assert p == "", r
+    else:
+        assert 0 <= float(p) <= 1 and float(p) >= float(r["fitness_welch_p"]), r
+        assert -1 <= float(r["fitness_cliffs_delta"]) <= 1, r
+# The family: the reference against every other method, then the pairs not already in it.
+family = [(c["method"], c["versus"]) for c in summary["comparisons"]["family"]]
+ref = config["reference"]
+assert family[:len(names) - 1] == [(n, ref) for n in names if n != ref], family
+for a, b in config["pairs"]:
+    assert (a, b) in family or (b, a) in family, (a, b)
+comparisons = list(csv.DictReader(open(os.path.join(report, "comparisons.csv"))))
+tested = [m["name"] for m in summary["metrics"] if m["tested"]]
+assert len(comparisons) == len(scopes) * len(tested) * len(family), len(comparisons)
+for c in comparisons:
+    # Two seeds each, no ties: the exact Mann-Whitney distribution (p >= 1/3).
+    if c["mwu_method"] == "exact":
+        assert float(c["mwu_p"]) >= 1 / 3 - 1e-12, c
 PY
+
+# The flagship row is what `gnp eval RUN --top 1` measures for its run on the same battery.
+for sc in close-to-wall-1 test-set; do
+  in_src "$GNP" eval "$WORK/r1/methods/gnp-frl/seed-1/run" --top 1 --scenario $sc --episodes 2 \
+    --json >"$WORK/top-$sc.json" || fail "gnp eval of the flagship's run failed"
+  "$PY" - "$WORK/top-$sc.json" "$WORK/r1/methods/gnp-frl/seed-1/test.json" $sc <<'PY' ||
+import json, sys
+top = json.load(open(sys.argv[1]))["rows"][0]
+test = json.load(open(sys.argv[2]))
+cell = next(s for s in test["scenarios"] if s["scenario"] == sys.argv[3])
+assert top["test_fitness"] == cell["fitness"], (top["test_fitness"], cell["fitness"])
+assert top["metrics"] == cell["metrics"], (top["metrics"], cell["metrics"])
+PY
+    fail "gnp eval --top 1 and the report's flagship row disagree on $sc"
+done
 
 # Resumable: nothing is redone (no test.json is rewritten) and the summary is the same bytes.
 cp "$WORK/r1/summary.csv" "$WORK/summary-first.csv"
@@ -79,6 +118,33 @@ in_src "$GNP" compare --config configs/compare.json --out "$WORK/r2" --quick --s
   --quiet >/dev/null || fail "gnp compare --threads 1 failed"
 cmp -s "$WORK/r1/summary.csv" "$WORK/r2/summary.csv" || fail "summary.csv depends on the thread count"
 cmp -s "$WORK/r1/summary.json" "$WORK/r2/summary.json" || fail "summary.json depends on the thread count"
+cmp -s "$WORK/r1/comparisons.csv" "$WORK/r2/comparisons.csv" ||
+  fail "comparisons.csv depends on the thread count"
+
+# An edited method config redoes that method's seeds, and only them.
+"$PY" - "$SRC/configs/compare.json" "$SRC/configs/train/fuzzy-rl.json" "$WORK" <<'PY'
+import json, os, re, sys
+strip = lambda f: json.loads(re.sub(r"^\s*//.*$", "", open(f).read(), flags=re.M))
+config, train, work = strip(sys.argv[1]), strip(sys.argv[2]), sys.argv[3]
+train["alpha"] = 0.2
+json.dump(train, open(os.path.join(work, "fuzzy-rl-edited.json"), "w"))
+for m in config["methods"]:
+    if m["name"] == "fuzzy-rl":
+        m["config"] = os.path.join(work, "fuzzy-rl-edited.json")
+json.dump(config, open(os.path.join(work, "compare-edited.json"), "w"))
+PY
+before=$(stamp)
+in_src "$GNP" compare --config "$WORK/compare-edited.json" --out "$WORK/r1" --quick --seeds 2 \
+  --threads 2 --quiet >/dev/null || fail "the invocation with an edited config failed"
+after=$(stamp)
+# (diff exits 1 when the lists differ, which is expected here.)
+changed=$( (diff <(echo "$before") <(echo "$after") || true) | grep '^>' | sed 's/^> //; s/ .*//' |
+  sort)
+expected=$(printf '%s\n' "$WORK/r1/methods/fuzzy-rl/seed-1/test.json" \
+  "$WORK/r1/methods/fuzzy-rl/seed-2/test.json")
+[[ $changed == "$expected" ]] || fail "an edited config redid other method-seeds: $changed"
+cmp -s "$WORK/r1/summary.csv" "$WORK/summary-first.csv" &&
+  fail "the summary did not change with the edited method"
 
 # The figures (the GNP graphs only where Graphviz is installed).
 if "$PY" -c 'import matplotlib' 2>/dev/null; then
@@ -101,12 +167,15 @@ json.dump(config, open(sys.argv[2], "w"))
 PY
 }
 bad_config kind.json 'config["methods"][0]["kind"] = "bogus"'
-expect_bad_input "$WORK/kind.json: methods[0].kind: unknown method kind 'bogus'" \
+expect_bad_input "$WORK/kind.json: methods[0].kind: must be one of controller, train, evolve" \
   in_src "$GNP" compare --config "$WORK/kind.json" --out "$WORK/bad" --quick
 bad_config missing.json 'config["methods"][2]["config"] = "configs/train/missing.json"'
 expect_bad_input "methods[2].config: no such file 'configs/train/missing.json'" \
   in_src "$GNP" compare --config "$WORK/missing.json" --out "$WORK/bad" --quick
 bad_config seeds.json 'config["seeds"] = [1, 1]'
+bad_config ref.json 'config["reference"] = "gnp-frll"'
+expect_bad_input "$WORK/ref.json: reference: 'gnp-frll' is not one of the methods" \
+  in_src "$GNP" compare --config "$WORK/ref.json" --out "$WORK/bad" --quick
 expect_bad_input "seeds[1]: seed 1 is listed twice" \
   in_src "$GNP" compare --config "$WORK/seeds.json" --out "$WORK/bad" --quick
 expect_bad_input "--seeds: must be in [1, 100000], got 0" \

@@ -1,0 +1,146 @@
+#include "soccer/run_directory.hpp"
+
+#include <ostream>
+
+#include "control/model_cache.hpp"
+#include "core/checkpoint.hpp"
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+
+namespace gnp::soccer {
+
+namespace fs = std::filesystem;
+
+void prepare_run_directory(const fs::path& dir) {
+  if (fs::exists(dir / "config.json") || fs::exists(dir / "checkpoints"))
+    throw input_error("--out", dir.string() +
+                                   " already holds a run; continue it with `gnp resume " +
+                                   dir.string() + "` or choose another directory");
+  std::error_code ec;
+  fs::create_directories(dir / "checkpoints", ec);
+  if (ec) throw input_error("--out", "cannot create " + dir.string() + ": " + ec.message());
+}
+
+bool use_newest_checkpoint(const fs::path& run_dir, const std::string& config_hash, bool set_aside,
+                           std::ostream* warnings,
+                           const std::function<void(const nlohmann::json&, const fs::path&)>& use) {
+  const auto candidates = list_checkpoints(run_dir / "checkpoints");
+  for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
+    const fs::path& file = it->second;
+    try {
+      use(read_checkpoint_document(file, config_hash), file);
+      return true;
+    } catch (const corrupt_checkpoint& e) {
+      if (!set_aside) continue;
+      fs::path aside = file;
+      aside += ".corrupt";
+      fs::rename(file, aside);
+      if (warnings != nullptr)
+        *warnings << "gnp: skipping " << file.string() << ": " << e.what() << " (kept as "
+                  << aside.filename().string() << ")\n";
+    }
+  }
+  return false;
+}
+
+namespace {
+
+int start_fresh(const nlohmann::json& resolved, const run_request& request,
+                const run_or_resume_options& o) {
+  const fs::path& dir = request.settings.dir;
+  // Built before anything is written, so a config the factories refuse leaves no directory.
+  auto exp = make_experiment(resolved);
+  if (o.start == run_start::fresh) {
+    prepare_run_directory(dir);
+  } else {
+    std::error_code ec;
+    fs::create_directories(dir / "checkpoints", ec);
+    if (ec) throw input_error(dir.string(), "cannot create the run directory: " + ec.message());
+  }
+  write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  control::save_models(dir / "models");
+  control::set_model_cache_directory(dir / "models");
+  if (o.log != nullptr) *o.log << "gnp: run directory " << dir.string() << "\n";
+  return exp->run(request);
+}
+
+}  // namespace
+
+int run_or_resume(const nlohmann::json& resolved, const run_request& request,
+                  const run_or_resume_options& o) {
+  const fs::path& dir = request.settings.dir;
+  if (o.start == run_start::fresh) return start_fresh(resolved, request, o);
+  if (!fs::exists(dir / "config.json")) {
+    if (o.start == run_start::resume)
+      throw input_error(dir.string(), "not a run directory (no config.json)");
+    return start_fresh(resolved, request, o);
+  }
+  int status = 0;
+  const bool resumed =
+      use_newest_checkpoint(dir, config_identity_hash(resolved), true, o.warnings,
+                            [&](const nlohmann::json& doc, const fs::path& file) {
+                              // A new experiment for every attempt: a checkpoint refused half-way
+                              // through restoring leaves nothing behind for the next one.
+                              auto exp = make_experiment(resolved);
+                              if (o.rewrite_config)
+                                write_file_atomic(dir / "config.json", dump_pretty(resolved));
+                              if (o.log != nullptr)
+                                *o.log << "gnp: resuming " << dir.string() << " from "
+                                       << file.filename().string() << "\n";
+                              status = exp->resume(doc, request);
+                            });
+  if (resumed) return status;
+  if (o.start == run_start::resume)
+    throw input_error((dir / "checkpoints").string(), "no valid checkpoint to resume from");
+  return start_fresh(resolved, request, o);
+}
+
+soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where) {
+  soccer_experiment x;
+  try {
+    x.config = resolve_config(config);
+    if (x.config.at("genome").at("id") != "gnp")
+      throw input_error("genome.id",
+                        "not a gnp experiment: " + x.config.at("genome").at("id").dump());
+    x.space = std::make_unique<evo::gnp_space>(x.config.at("genome").at("params"));
+    x.owner =
+        problem_registry<evo::gnp_genome>().create(x.config.at("problem"), "problem", *x.space);
+    x.soccer = dynamic_cast<const soccer_problem*>(x.owner.get());
+    if (x.soccer == nullptr)
+      throw input_error("problem.id",
+                        "not the soccer problem: " + x.config.at("problem").at("id").dump());
+  } catch (const input_error& e) {
+    throw e.nested(where);
+  }
+  return x;
+}
+
+soccer_experiment load_run_experiment(const fs::path& run_dir) {
+  const auto file = run_dir / "config.json";
+  if (!fs::exists(file))
+    throw input_error(run_dir.string(), "not a run directory (no config.json)");
+  // Trained node models come from the run's own cache, as when the run made them.
+  control::set_model_cache_directory(run_dir / "models");
+  return load_soccer_experiment(read_json_file(file), file.string());
+}
+
+run_population load_newest_population(const soccer_experiment& x, const fs::path& run_dir) {
+  run_population out;
+  const bool found =
+      use_newest_checkpoint(run_dir, config_identity_hash(x.config), false, nullptr,
+                            [&](const nlohmann::json& doc, const fs::path& file) {
+                              out.checkpoint = file;
+                              out.generation = doc.at("generation").get<std::uint64_t>();
+                              try {
+                                for (const auto& j : doc.at("population"))
+                                  out.pop.push_back(j.get<individual<evo::gnp_genome>>());
+                              } catch (const input_error& e) {
+                                throw e.nested(file.string() + ": population");
+                              }
+                            });
+  if (!found) throw input_error((run_dir / "checkpoints").string(), "no valid checkpoint");
+  out.order = ranking(out.pop);
+  return out;
+}
+
+}  // namespace gnp::soccer

@@ -1,0 +1,96 @@
+#include "soccer/run_directory.hpp"
+
+#include <unistd.h>
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/checkpoint.hpp"
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+
+namespace gnp::soccer {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json sphere(long long generations) {
+  json c = json::parse(R"({"seed": 2, "population_size": 10,
+    "genome": {"id": "real_vector", "params": {"dimension": 3}}, "problem": {"id": "sphere"},
+    "checkpoint": {"keep_last": 10}})");
+  c["stop"] = {{"generations", generations}};
+  return resolve_config(c);
+}
+
+struct RunDirectory : ::testing::Test {
+  fs::path dir =
+      fs::temp_directory_path() / ("gnp-run-directory-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  void SetUp() override { fs::remove_all(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+
+  int start(const json& resolved, run_start how, std::ostream* warnings = nullptr) {
+    run_request request;
+    request.settings.dir = dir;
+    request.settings.quiet = true;
+    request.threads = 1;
+    run_or_resume_options o;
+    o.start = how;
+    o.rewrite_config = how == run_start::resume;
+    o.warnings = warnings;
+    return run_or_resume(resolved, request, o);
+  }
+};
+
+TEST_F(RunDirectory, FreshRefusesARunResumeContinuesIt) {
+  EXPECT_EQ(start(sphere(3), run_start::fresh), 0);
+  EXPECT_EQ(list_checkpoints(dir / "checkpoints").size(), 3u);
+  EXPECT_THROW(start(sphere(3), run_start::fresh), input_error);
+  EXPECT_EQ(start(sphere(5), run_start::resume), 0);
+  EXPECT_EQ(list_checkpoints(dir / "checkpoints").back().first, 4u);
+  EXPECT_EQ(read_json_file(dir / "config.json").at("stop").at("generations"), 5);
+  const fs::path other = dir.string() + "-none";
+  run_request request;
+  request.settings.dir = other;
+  run_or_resume_options o;
+  o.start = run_start::resume;
+  EXPECT_THROW(run_or_resume(sphere(3), request, o), input_error);
+}
+
+TEST_F(RunDirectory, AnUnreadableCheckpointIsKeptAsCorruptNeverDeleted) {
+  ASSERT_EQ(start(sphere(3), run_start::fresh), 0);
+  const auto newest = list_checkpoints(dir / "checkpoints").back().second;
+  write_file_atomic(newest, "{\"format\": \"gnp-checkpoint\", truncated");
+  std::ostringstream warnings;
+  EXPECT_EQ(start(sphere(4), run_start::resume_or_fresh, &warnings), 0);
+  EXPECT_TRUE(fs::exists(newest.string() + ".corrupt"));
+  EXPECT_NE(warnings.str().find("kept as " + newest.filename().string() + ".corrupt"),
+            std::string::npos);
+  EXPECT_EQ(list_checkpoints(dir / "checkpoints").back().first, 3u);
+  // Reading a run renames nothing.
+  const auto again = list_checkpoints(dir / "checkpoints").back().second;
+  write_file_atomic(again, "not json");
+  bool used = false;
+  EXPECT_TRUE(use_newest_checkpoint(
+      dir, config_identity_hash(sphere(4)), false, nullptr,
+      [&](const json& doc, const fs::path&) { used = doc.at("generation") == 2; }));
+  EXPECT_TRUE(used);
+  EXPECT_TRUE(fs::exists(again));
+  // Nothing readable at all: started again in place, the bad files kept.
+  for (const auto& [generation, file] : list_checkpoints(dir / "checkpoints"))
+    write_file_atomic(file, "not json");
+  EXPECT_EQ(start(sphere(2), run_start::resume_or_fresh), 0);
+  EXPECT_TRUE(fs::exists(newest.string() + ".corrupt"));
+  EXPECT_EQ(list_checkpoints(dir / "checkpoints").size(), 2u);
+}
+
+TEST(RunExperiment, RefusesWhatIsNotASoccerRun) {
+  EXPECT_THROW(load_run_experiment("/nonexistent-run"), input_error);
+  const json c = json::parse(R"({"genome": {"id": "real_vector"}, "problem": {"id": "sphere"}})");
+  EXPECT_THROW(load_soccer_experiment(c, "x.json"), input_error);
+}
+
+}  // namespace
+}  // namespace gnp::soccer
