@@ -25,6 +25,11 @@ param_spec nullable(const char* name, param_type type, double min, const char* d
   return {name, type, nullptr, min, std::nullopt, {}, doc, false, true};
 }
 
+// A typed parameter with a default (the type is checked, the value by whoever uses it).
+param_spec typed(const char* name, param_type type, json def, const char* doc) {
+  return {name, type, std::move(def), std::nullopt, std::nullopt, {}, doc, false, false};
+}
+
 param_spec required(const char* name, param_type type, std::vector<std::string> choices,
                     const char* doc) {
   return {name, type, nullptr, std::nullopt, std::nullopt, std::move(choices), doc, true, false};
@@ -37,45 +42,15 @@ const schema& top_schema() {
     t.any("seeds", 10, "S (seeds 1..S) or a list of distinct seeds");
     t.add(required("scoring", param_type::object, {},
                    "{\"problem_of\": FILE} or {\"problem\": {id, params}}"));
-    t.add({"test",
-           param_type::object,
-           json::object(),
-           std::nullopt,
-           std::nullopt,
-           {},
-           "{scenarios, episodes, traces}",
-           false,
-           false});
-    t.add({"overrides",
-           param_type::object,
-           json::object(),
-           std::nullopt,
-           std::nullopt,
-           {},
-           "{train, evolve}: merge patches applied to every config",
-           false,
-           false});
+    t.add(typed("test", param_type::object, json::object(), "{scenarios, episodes, traces}"));
+    t.add(typed("overrides", param_type::object, json::object(),
+                "{train, evolve}: merge patches applied to every config"));
     t.add(required("methods", param_type::array, {},
                    "[{name, label, kind, controller | config, features}, ...]"));
     t.string("reference", "", {}, "the method every other one is tested against");
-    t.add({"pairs",
-           param_type::array,
-           json::array(),
-           std::nullopt,
-           std::nullopt,
-           {},
-           "[[a, b], ...]: further pairs of methods tested against each other",
-           false,
-           false});
-    t.add({"quick",
-           param_type::object,
-           json::object(),
-           std::nullopt,
-           std::nullopt,
-           {},
-           "the --quick profile",
-           false,
-           false});
+    t.add(typed("pairs", param_type::array, json::array(),
+                "[[a, b], ...]: further pairs of methods tested against each other"));
+    t.add(typed("quick", param_type::object, json::object(), "the --quick profile"));
     return t;
   }();
   return s;
@@ -94,36 +69,23 @@ const schema& scoring_schema() {
 const schema& test_schema() {
   static const schema s = [] {
     schema t;
-    t.add({"scenarios",
-           param_type::array,
-           json{"test-set", "close-to-wall-1", "close-to-wall-2", "close-to-wall-3",
-                "close-to-wall-4"},
-           std::nullopt,
-           std::nullopt,
-           {},
-           "test scenarios: ids or {id, params}",
-           false,
-           false});
+    t.add(typed("scenarios", param_type::array,
+                json{"test-set", "close-to-wall-1", "close-to-wall-2", "close-to-wall-3",
+                     "close-to-wall-4"},
+                "test scenarios: ids or {id, params}"));
     t.add(nullable("episodes", param_type::integer, 1,
                    "episodes per scenario; null: a fixed scenario's distinct starts, else the "
                    "scoring problem's episodes"));
-    t.add({"traces",
-           param_type::array,
-           json{"close-to-wall-1", "close-to-wall-2", "close-to-wall-3", "close-to-wall-4"},
-           std::nullopt,
-           std::nullopt,
-           {},
-           "scenario ids whose first episode is traced",
-           false,
-           false});
+    t.add(typed("traces", param_type::array,
+                json{"close-to-wall-1", "close-to-wall-2", "close-to-wall-3", "close-to-wall-4"},
+                "scenario ids whose first episode is traced"));
     return t;
   }();
   return s;
 }
 
 param_spec patch(const char* name, const char* doc) {
-  return {name, param_type::object, json::object(), std::nullopt, std::nullopt, {}, doc, false,
-          false};
+  return typed(name, param_type::object, json::object(), doc);
 }
 
 const schema& overrides_schema() {
@@ -158,15 +120,7 @@ const schema& method_schema() {
                    "controller, train or evolve"));
     t.any("controller", nullptr, "kind controller: a registered controller, id or {id, params}");
     t.add(nullable("config", param_type::string, 0, "kind train or evolve: the config file"));
-    t.add({"features",
-           param_type::object,
-           json::object(),
-           std::nullopt,
-           std::nullopt,
-           {},
-           "texts of the feature table",
-           false,
-           false});
+    t.add(typed("features", param_type::object, json::object(), "texts of the feature table"));
     return t;
   }();
   return s;

@@ -30,6 +30,7 @@
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "soccer/run_evaluation.hpp"
+#include "soccer/test_battery.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -94,9 +95,12 @@ eval_batch resolve_batch(const eval_options& o) {
   b.scenario_spec =
       sim::scenario_registry().resolve(plugin_flag(o.scenario, "--scenario"), "--scenario");
   b.scenario = sim::scenario_registry().create(b.scenario_spec, "--scenario", b.world);
-  b.episodes = o.episodes > 0                      ? static_cast<std::uint64_t>(o.episodes)
-               : b.scenario->distinct_starts() > 0 ? b.scenario->distinct_starts()
-                                                   : 20;
+  // The test battery's rule, with 20 episodes where a controller has no problem of its own.
+  b.episodes = soccer::test_episodes(
+      *b.scenario,
+      o.episodes > 0 ? std::optional<std::size_t>(static_cast<std::size_t>(o.episodes))
+                     : std::nullopt,
+      20);
   return b;
 }
 
