@@ -23,13 +23,13 @@
 #include "core/error.hpp"
 #include "evo/gnp_program.hpp"
 #include "evo/graph_export.hpp"
-#include "fitness/run_evaluation.hpp"
 #include "replay/replay_page.hpp"
 #include "replay/trace_recording.hpp"
 #include "sim/controller.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "sim/trace_reader.hpp"
+#include "soccer/run_directory.hpp"
 
 namespace gnp::cli {
 namespace {
@@ -61,11 +61,11 @@ struct source {
 };
 
 /// The individual of rank `rank` of a run's newest checkpoint, as the `gnp-run` controller
-/// builds it (fitness/run_controller.hpp), with its genome kept for the graph.
+/// builds it (soccer/gnp_run_controller.hpp), with its genome kept for the graph.
 source run_source(const std::string& run, long long rank, bool online) {
   if (rank < 1) throw input_error("--rank", "must be >= 1, got " + std::to_string(rank));
-  const fitness::soccer_experiment x = fitness::load_run_experiment(run);
-  const fitness::run_population loaded = fitness::load_newest_population(x, run);
+  const soccer::soccer_experiment x = soccer::load_run_experiment(run);
+  const soccer::run_population loaded = soccer::load_newest_population(x, run);
   if (static_cast<std::size_t>(rank) > loaded.pop.size())
     throw input_error("--rank", "must be in [1, " + std::to_string(loaded.pop.size()) + "], got " +
                                     std::to_string(rank));
