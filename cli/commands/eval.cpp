@@ -118,7 +118,7 @@ std::vector<sim::episode_metrics> evaluate(const controller_source& src, const e
                            sim::to_json(b.options),
                            b.scenario_spec,
                            {{"spec", src.description}},
-                           o.seed});
+                           o.seed.value_or(1)});
   sim::episode_runner runner(b.world, b.options);
   sim::episode_hooks hooks;
   hooks.trace = &trace;
