@@ -1,7 +1,8 @@
 // GNP execution cost: one GNP-RL control step (the program alone), and one full controlled step
 // (the program with online Sarsa, the simulator with sensors, reward and fitness observation),
-// for the genome space of configs/gnp-rl-pursuit.json (2 sub-nodes, 43 nodes). The issue's
-// target for the full controlled step is 200 ns. Pin to one core for stable figures:
+// for the genome space of configs/gnp-rl-pursuit.json (2 sub-nodes, 43 nodes), target 200 ns;
+// and the flagship's full controlled step (configs/gnp-frl.json: simulator, graph, trained
+// Fuzzy-RL nodes, fitness observation), target 250 ns. Pin to one core for stable figures:
 // taskset -c 1 gnp_bench_gnp.
 
 #include <benchmark/benchmark.h>
@@ -76,6 +77,43 @@ void BM_gnp_rl_controlled_step(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(steps));
 }
 BENCHMARK(BM_gnp_rl_controlled_step)->Unit(benchmark::kMillisecond);
+
+const nlohmann::json& flagship_config() {
+  static const nlohmann::json c =
+      read_json_file(std::string(GNP_SOURCE_DIR) + "/configs/gnp-frl.json");
+  return c;
+}
+
+/// The flagship's space; its trained nodes are trained here once (seed 1, about 4 s, in memory).
+const evo::gnp_space& flagship_space() {
+  static const evo::gnp_space s(flagship_config().at("genome").at("params"));
+  return s;
+}
+
+/// Evaluations of random flagship genomes: the share of steps each node drives varies with the
+/// genome, so `genome` seeds select a few different mixes (the evolved bests mostly run the
+/// near-wall node, the costliest, on every step).
+void BM_flagship_controlled_step(benchmark::State& state) {
+  const nlohmann::json resolved_problem =
+      problem_registry<evo::gnp_genome>().resolve(flagship_config().at("problem"), "problem");
+  const soccer::soccer_problem prob(resolved_problem.at("params"), flagship_space());
+  rng r(static_cast<std::uint64_t>(state.range(0)));
+  evo::gnp_genome g = flagship_space().random(r);
+  std::uint64_t steps = 0;
+  std::uint64_t generation = 0;
+  for (auto _ : state) {
+    const eval_context ctx{1, generation++, 0, tag("evaluate")};
+    const soccer::soccer_run run = prob.run(g, ctx);
+    for (const auto& e : run.episodes)
+      steps += e.steps;
+    benchmark::DoNotOptimize(run.result.fitness);
+  }
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+      benchmark::Counter::kIs1000);
+  state.SetItemsProcessed(static_cast<std::int64_t>(steps));
+}
+BENCHMARK(BM_flagship_controlled_step)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

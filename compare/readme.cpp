@@ -249,6 +249,27 @@ std::string readme(const compare_config& c, const compare_options& o,
         "- `figures/traces.png`: robot and ball paths on the field, first seed, first episode "
         "of each traced scenario\n"
         "- `figures/graph-<method>.png`: the best GNP graph of the first seed (Graphviz)\n\n";
+  if (!c.traces.empty() && !c.seeds.empty()) {
+    os << "## Replays\n\n"
+          "The first episode of each traced scenario, first seed, as a `gnp replay` page (one "
+          "self-contained HTML file: field, robot, ball, timeline, metrics and, for GNP rows, the "
+          "graph with its executing node); written by the run into `methods/` beside the CSV "
+          "traces.\n\n| method |";
+    for (const std::string& t : c.traces)
+      os << ' ' << t << " |";
+    os << "\n|---|";
+    for (std::size_t i = 0; i < c.traces.size(); ++i)
+      os << "---|";
+    os << '\n';
+    const std::string seed_dir = "seed-" + std::to_string(c.seeds.front());
+    for (const compare_method& m : c.methods) {
+      os << "| " << md_escape(m.name) << " |";
+      for (const std::string& t : c.traces)
+        os << " [replay](methods/" << m.name << '/' << seed_dir << "/traces/" << t << ".html) |";
+      os << '\n';
+    }
+    os << '\n';
+  }
   os << "## Files\n\n"
         "- `summary.csv`, `summary.json`: the tables above with every scope, the per-seed "
         "values and the comparisons with the reference (deterministic: the same config and "
@@ -256,7 +277,8 @@ std::string readme(const compare_config& c, const compare_options& o,
         "- `comparisons.csv`: every comparison of the family, per scope and metric\n"
         "- `timing.csv`: seconds per method\n"
         "- `methods/<method>/seed-<s>/`: `test.json`, `inputs.json`, `timing.json`, `run/` "
-        "(evolved: the run directory), `model.json` and `curve.csv` (trained), `traces/`\n";
+        "(evolved: the run directory), `model.json` and `curve.csv` (trained), `traces/` (first "
+        "seed: `<scenario>.csv` and its replay page `<scenario>.html`)\n";
   return os.str();
 }
 

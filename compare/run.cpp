@@ -15,6 +15,9 @@
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
+#include "evo/graph_export.hpp"
+#include "replay/replay_page.hpp"
+#include "replay/trace_recording.hpp"
 #include "sim/trace.hpp"
 #include "soccer/gnp_run_controller.hpp"
 #include "soccer/run_directory.hpp"
@@ -110,8 +113,11 @@ std::string seconds_text(double s) {
   return buf;
 }
 
+/// The CSV trace of each traced scenario's first episode and, beside it, its `gnp replay` page
+/// (the same episode: the battery's episode seed and index 0), with the graph of an evolved best.
 void write_traces(const soccer::test_battery& battery, const std::vector<std::string>& which,
-                  const sim::controller& controller, std::uint64_t seed, const fs::path& dir) {
+                  const sim::controller& controller, const json& spec, const json& graph,
+                  std::uint64_t seed, const fs::path& dir) {
   if (which.empty()) return;
   fs::create_directories(dir);
   for (std::size_t s = 0; s < battery.size(); ++s) {
@@ -124,6 +130,16 @@ void write_traces(const soccer::test_battery& battery, const std::vector<std::st
       trace.finish();
     }
     write_file_atomic(dir / (id + ".csv"), text.str());
+    replay::recording r;
+    r.world = battery.scoring().world();
+    r.episode = battery.scoring().episode();
+    r.scenario = &battery.scenario(s);
+    r.controller = &controller;
+    r.scenario_spec = battery.scenario_ref(s);
+    r.controller_spec = spec;
+    r.graph = graph;
+    r.seed = soccer::battery_episode_seed(seed);
+    replay::write_replay_html(replay::record_trace(r), dir / (id + ".html"));
   }
 }
 
@@ -184,7 +200,16 @@ int make_method_seed(const compare_config& c, const compare_options& o, const su
       scenarios.push_back(scope.to_json());
   }
   test["scenarios"] = scenarios;
-  if (ms.first_seed) write_traces(*st.battery, c.traces, *controller, ms.seed, ms.dir / "traces");
+  if (ms.first_seed) {
+    json graph;
+    if (m.kind == method_kind::evolve) {
+      const soccer::soccer_experiment x = soccer::load_run_experiment(ms.dir / "run");
+      const soccer::run_population loaded = soccer::load_newest_population(x, ms.dir / "run");
+      graph = evo::structure_json(loaded.pop[loaded.order.front()].genome);
+    }
+    const json spec = {{"method", m.name}, {"seed", ms.seed}};
+    write_traces(*st.battery, c.traces, *controller, spec, graph, ms.seed, ms.dir / "traces");
+  }
   const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
   write_file_atomic(ms.dir / "timing.json",
                     dump_pretty({{"seconds", dt.count()},

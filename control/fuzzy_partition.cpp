@@ -1,5 +1,7 @@
 #include "control/fuzzy_partition.hpp"
 
+#include <algorithm>
+
 #include <sstream>
 
 #include "core/error.hpp"
@@ -36,6 +38,10 @@ fuzzy_partition::fuzzy_partition(const fuzzy::system& s, const std::string& wher
     if (m_rules > 100000) throw input_error(where, "more than 100000 rules in the partition");
   }
   m_mu.assign(offset, 0.0);
+  m_active.reserve(m_rules);
+  m_strength.reserve(m_rules);
+  m_next_active.reserve(m_rules);
+  m_next_strength.reserve(m_rules);
 }
 
 void fuzzy_partition::memberships(std::size_t i, const sim::observation& obs) noexcept {
@@ -53,20 +59,29 @@ void fuzzy_partition::memberships(std::size_t i, const sim::observation& obs) no
 void fuzzy_partition::firing(const sim::observation& obs, std::span<double> out) noexcept {
   for (std::size_t i = 0; i < m_inputs.size(); ++i)
     memberships(i, obs);
-  // Expands the product grid in place, from the last input back to the first, so each level
-  // reads only entries it has not overwritten yet.
-  out[0] = 1.0;
-  std::size_t size = 1;
+  // Only the rules whose every term has a positive membership fire (at most 2^inputs with the
+  // shipped partitions of unity, out of up to 105), so the grid is expanded over those terms
+  // alone. Each product is formed in the order of the inputs, as a full expansion would, and
+  // the rules come out in ascending order, so the strengths are the same bits either way.
+  m_active.assign(1, 0);
+  m_strength.assign(1, 1.0);
   for (std::size_t i = 0; i < m_inputs.size(); ++i) {
     const std::size_t t = m_inputs[i].terms.size();
     const double* mu = m_mu.data() + m_first[i];
-    for (std::size_t r = size; r-- > 0;) {
-      const double base = out[r];
-      for (std::size_t k = t; k-- > 0;)
-        out[r * t + k] = base * mu[k];
-    }
-    size *= t;
+    m_next_active.clear();
+    m_next_strength.clear();
+    for (std::size_t r = 0; r < m_active.size(); ++r)
+      for (std::size_t k = 0; k < t; ++k)
+        if (mu[k] > 0.0) {
+          m_next_active.push_back(m_active[r] * t + k);
+          m_next_strength.push_back(m_strength[r] * mu[k]);
+        }
+    m_active.swap(m_next_active);
+    m_strength.swap(m_next_strength);
   }
+  std::fill(out.begin(), out.end(), 0.0);
+  for (std::size_t r = 0; r < m_active.size(); ++r)
+    out[m_active[r]] = m_strength[r];
 }
 
 std::size_t fuzzy_partition::winner(const sim::observation& obs) noexcept {

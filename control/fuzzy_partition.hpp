@@ -14,7 +14,8 @@
 // The winning rule (for RL with fuzzified input, method 2a) is the rule of each input's
 // highest-membership term, the first term on a tie.
 //
-// Not thread-safe (it keeps its membership buffer); copies are independent. No call allocates.
+// Not thread-safe (it keeps its membership buffer); copies are independent. No call allocates
+// (a copy may in its first calls, until its buffers have grown to their size).
 
 #include <cstddef>
 #include <span>
@@ -42,6 +43,8 @@ class fuzzy_partition {
 
   /// The firing strength of every rule for `obs` into `out` (size rules()).
   void firing(const sim::observation& obs, std::span<double> out) noexcept;
+  /// The rules with a positive strength in the last `firing`, ascending; valid until the next.
+  std::span<const std::size_t> active() const noexcept { return m_active; }
   /// The rule of every input's winning term for `obs`.
   std::size_t winner(const sim::observation& obs) noexcept;
 
@@ -59,6 +62,8 @@ class fuzzy_partition {
   std::vector<input> m_inputs;
   std::vector<std::size_t> m_first;  ///< offset of input i's memberships in m_mu
   std::vector<double> m_mu;
+  std::vector<std::size_t> m_active, m_next_active;  ///< capacity rules(): no call allocates
+  std::vector<double> m_strength, m_next_strength;
   std::size_t m_rules = 1;
 };
 

@@ -10,6 +10,16 @@
 //   steering = sum_i phi_i steering[o_i]      (degrees per step, phi_i = w_i / sum_k w_k)
 //   speed    = sum_i phi_i speed[o_i]         (m/s; the fixed `speed_mps` without speed actions)
 //
+// With speed actions, `consequents` says how a rule's candidates are formed:
+//   joint       every (steering, speed) pair is one candidate with one q-value (the default);
+//   per_output  each rule holds two consequents, one over the steering values and one over the
+//               speed values, each with its own q-values, both updated with the same reward and
+//               TD rule (two fuzzy Q-learners over the same firing strengths). A rule with S
+//               steering and V speed values then learns S + V q-values instead of S x V, and
+//               every visit updates a speed value, where the joint set spreads the visits of a
+//               rule over S x V candidates and leaves most speed levels all but unvisited (why
+//               joint speed levels learn poorly: docs/controllers.md).
+//
 // In learning mode `learn(next, r)` performs the fuzzy Q-learning update with the strengths of
 // `next`, which are kept for the next `act` (so each observation is fuzzified once). A step is
 // terminal only when the episode ends on a reach (on_reach = end); a time limit is not.
@@ -23,10 +33,12 @@
 //                                                  angle (7 terms), wall angle, wall distance
 //
 // Learned state (to_json / from_json): rl::fuzzy_q_learning::save(), i.e.
-// {"params": learner_params, "table": fuzzy_q_table}.
+// {"params": learner_params, "table": fuzzy_q_table}; with per-output consequents
+// {"steering": <that of the steering learner>, "speed": <that of the speed learner>}.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "control/action_set.hpp"
@@ -40,8 +52,12 @@ namespace gnp::control {
 
 class fuzzy_rl_controller final : public sim::controller {
  public:
-  /// Every rule starts with the learner's initial_q for every candidate action.
-  explicit fuzzy_rl_controller(const rl_controller_params& p);
+  enum class consequents { joint, per_output };
+
+  /// Every rule starts with the learner's initial_q for every candidate action. Throws
+  /// `gnp::input_error` at `consequents` for per-output consequents without speed actions.
+  explicit fuzzy_rl_controller(const rl_controller_params& p,
+                               consequents kind = consequents::joint);
 
   void reset(const sim::episode_context& ctx) override;
   sim::command act(const sim::observation& obs) override;
@@ -51,16 +67,21 @@ class fuzzy_rl_controller final : public sim::controller {
   sim::controller_ptr clone() const override {
     return std::make_unique<fuzzy_rl_controller>(*this);
   }
-  nlohmann::json to_json() const override { return m_fql.save(); }
+  nlohmann::json to_json() const override;
   /// Throws `gnp::input_error` at `state.…` for a table of another shape; unchanged on error.
-  void from_json(const nlohmann::json& state) override { m_fql.load(state, "state"); }
+  void from_json(const nlohmann::json& state) override;
   /// The strongest firing rule of the last `act` and its chosen action, e.g. `rule ball_angle
   /// is PS (phi 0.73) chose steering PL1; 2 rules fire`; empty before any `act`.
   std::string describe_last_action() const override;
 
   rl_mode mode() const noexcept { return m_mode; }
   void set_mode(rl_mode m) noexcept { m_mode = m; }
+  /// The learner of the joint actions, or of the steering consequents with per-output ones.
   const rl::fuzzy_q_learning& learner() const noexcept { return m_fql; }
+  /// The learner of the speed consequents; null unless per-output.
+  const rl::fuzzy_q_learning* speed_learner() const noexcept {
+    return m_speed ? &*m_speed : nullptr;
+  }
   const fuzzy_partition& partition() const noexcept { return m_partition; }
   const action_set& actions() const noexcept { return *m_actions; }
 
@@ -68,11 +89,14 @@ class fuzzy_rl_controller final : public sim::controller {
   fuzzy_partition m_partition;
   std::shared_ptr<const action_set> m_actions;
   rl::fuzzy_q_learning m_fql;
+  std::optional<rl::fuzzy_q_learning> m_speed;
   gnp::rng m_rng;
   rl_mode m_mode;
   double m_speed_mps;
   std::vector<double> m_firing;
   std::vector<double> m_next_firing;
+  std::vector<std::size_t> m_active;  ///< the rules of m_firing that fire, ascending
+  std::vector<std::size_t> m_next_active;
   bool m_cached = false;  ///< m_firing already holds the strengths of observation m_cached_step
   std::uint64_t m_cached_step = 0;
 };

@@ -109,21 +109,44 @@ fuzzy_q_learning::fuzzy_q_learning(std::size_t rules, std::size_t actions, std::
   m_phi.assign(rules, 0.0);
   m_next_phi.assign(rules, 0.0);
   m_chosen.assign(rules, 0);
+  m_active.reserve(rules);
+  m_next_active.reserve(rules);
+  m_scan.reserve(rules);
   m_action.assign(outputs, 0.0);
 }
 
-void fuzzy_q_learning::normalise(std::span<const double> firing, std::vector<double>& out) const {
+void fuzzy_q_learning::scan(std::span<const double> firing) {
+  if (firing.size() != m_phi.size())
+    throw std::invalid_argument("fuzzy_q_learning: expected " + std::to_string(m_phi.size()) +
+                                " firing strengths, got " + std::to_string(firing.size()));
+  m_scan.clear();
+  for (std::size_t i = 0; i < firing.size(); ++i) {
+    const double w = firing[i];
+    if (!(w >= 0) || !std::isfinite(w))
+      throw std::invalid_argument("fuzzy_q_learning: firing strengths must be finite and >= 0");
+    if (w > 0) m_scan.push_back(i);
+  }
+}
+
+void fuzzy_q_learning::normalise(std::span<const double> firing,
+                                 std::span<const std::size_t> active, std::vector<double>& out,
+                                 std::vector<std::size_t>& out_active) const {
   if (firing.size() != out.size())
     throw std::invalid_argument("fuzzy_q_learning: expected " + std::to_string(out.size()) +
                                 " firing strengths, got " + std::to_string(firing.size()));
+  // Summing the positive entries in ascending order gives the bits of summing all of them.
   double sum = 0;
-  for (const double w : firing) {
+  for (const std::size_t i : active) {
+    const double w = firing[i];
     if (!(w >= 0) || !std::isfinite(w))
       throw std::invalid_argument("fuzzy_q_learning: firing strengths must be finite and >= 0");
     sum += w;
   }
   if (sum <= 0) throw std::invalid_argument("fuzzy_q_learning: no rule fires");
-  for (std::size_t i = 0; i < out.size(); ++i)
+  for (const std::size_t i : out_active)
+    out[i] = 0.0;
+  out_active.assign(active.begin(), active.end());
+  for (const std::size_t i : active)
     out[i] = firing[i] / sum;
 }
 
@@ -131,9 +154,8 @@ void fuzzy_q_learning::infer(rng& r, bool explore) {
   const std::size_t outputs = m_table.outputs;
   std::fill(m_action.begin(), m_action.end(), 0.0);
   double q = 0;
-  for (std::size_t i = 0; i < m_phi.size(); ++i) {
+  for (const std::size_t i : m_active) {
     const double phi = m_phi[i];
-    if (phi == 0) continue;
     const auto row = m_table.q.row(i);
     const std::size_t j = explore ? m_params.policy.choose(row, r) : greedy_action(row, r);
     m_chosen[i] = j;
@@ -146,37 +168,59 @@ void fuzzy_q_learning::infer(rng& r, bool explore) {
 }
 
 std::span<const double> fuzzy_q_learning::select(std::span<const double> firing, rng& r) {
-  normalise(firing, m_phi);
+  scan(firing);
+  return select(firing, m_scan, r);
+}
+
+std::span<const double> fuzzy_q_learning::greedy(std::span<const double> firing, rng& r) {
+  scan(firing);
+  return greedy(firing, m_scan, r);
+}
+
+std::span<const double> fuzzy_q_learning::select(std::span<const double> firing,
+                                                 std::span<const std::size_t> active, rng& r) {
+  normalise(firing, active, m_phi, m_active);
   infer(r, true);
   m_params.policy.count_step();
   m_pending = true;
   return m_action;
 }
 
-std::span<const double> fuzzy_q_learning::greedy(std::span<const double> firing, rng& r) {
-  normalise(firing, m_phi);
+std::span<const double> fuzzy_q_learning::greedy(std::span<const double> firing,
+                                                 std::span<const std::size_t> active, rng& r) {
+  normalise(firing, active, m_phi, m_active);
   infer(r, false);
   m_pending = false;
   return m_action;
 }
 
 double fuzzy_q_learning::value(std::span<const double> firing) {
-  normalise(firing, m_next_phi);
+  scan(firing);
+  normalise(firing, m_scan, m_next_phi, m_next_active);
   double v = 0;
-  for (std::size_t i = 0; i < m_next_phi.size(); ++i)
-    if (m_next_phi[i] != 0) v += m_next_phi[i] * m_table.q.max(i);
+  for (const std::size_t i : m_next_active)
+    v += m_next_phi[i] * m_table.q.max(i);
   return v;
 }
 
 void fuzzy_q_learning::learn(double delta) noexcept {
   m_delta = delta;
-  for (std::size_t i = 0; i < m_phi.size(); ++i)
-    if (m_phi[i] != 0) m_e.visit(m_table.q.index(i, m_chosen[i]), m_phi[i]);
+  for (const std::size_t i : m_active)
+    m_e.visit(m_table.q.index(i, m_chosen[i]), m_phi[i]);
 }
 
 void fuzzy_q_learning::update(double reward, std::span<const double> next_firing) {
+  scan(next_firing);
+  update(reward, next_firing, m_scan);
+}
+
+void fuzzy_q_learning::update(double reward, std::span<const double> next_firing,
+                              std::span<const std::size_t> next_active) {
   if (!m_pending) throw std::logic_error("fuzzy_q_learning: update without a select");
-  const double v = value(next_firing);
+  normalise(next_firing, next_active, m_next_phi, m_next_active);
+  double v = 0;
+  for (const std::size_t i : m_next_active)
+    v += m_next_phi[i] * m_table.q.max(i);
   learn(reward + m_params.gamma * v - m_q_value);
   m_e.apply(m_table.q.values(), m_params.alpha * m_delta, m_params.gamma * m_params.lambda);
   m_pending = false;

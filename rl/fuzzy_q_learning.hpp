@@ -82,9 +82,19 @@ class fuzzy_q_learning {
   /// As select, but every rule picks its greedy candidate (ties by `r`) and nothing is
   /// recorded for learning; for evaluating a trained table.
   std::span<const double> greedy(std::span<const double> firing, rng& r);
+  /// select and greedy given also `active`, the rules with a positive strength in ascending
+  /// order (every other entry of `firing` is 0), so that only those are visited: the same
+  /// results as the forms above, for partitions where few of many rules fire.
+  std::span<const double> select(std::span<const double> firing,
+                                 std::span<const std::size_t> active, rng& r);
+  std::span<const double> greedy(std::span<const double> firing,
+                                 std::span<const std::size_t> active, rng& r);
 
   /// The TD update for the last `select`, with x' given by its firing strengths.
   void update(double reward, std::span<const double> next_firing);
+  /// As update, with the rules of x' that fire (as for select).
+  void update(double reward, std::span<const double> next_firing,
+              std::span<const std::size_t> next_active);
   /// The TD update for the last `select` when x' is terminal (V(x') = 0); clears the traces.
   void update_terminal(double reward) noexcept;
   void end_episode() noexcept;
@@ -115,7 +125,12 @@ class fuzzy_q_learning {
   void load(const nlohmann::json& j, const std::string& path = "");
 
  private:
-  void normalise(std::span<const double> firing, std::vector<double>& out) const;
+  /// Lists the positive entries of `firing` into m_scan (checking every entry).
+  void scan(std::span<const double> firing);
+  /// out = firing / sum over `active`; the entries of `out_active` (the last rules written to
+  /// `out`) are cleared first, and out_active becomes `active`.
+  void normalise(std::span<const double> firing, std::span<const std::size_t> active,
+                 std::vector<double>& out, std::vector<std::size_t>& out_active) const;
   void infer(rng& r, bool explore);
   void learn(double delta) noexcept;
 
@@ -124,6 +139,9 @@ class fuzzy_q_learning {
   eligibility_traces m_e;
   std::vector<double> m_phi;
   std::vector<double> m_next_phi;
+  std::vector<std::size_t> m_active;       ///< the rules with m_phi > 0, ascending
+  std::vector<std::size_t> m_next_active;  ///< those of m_next_phi
+  std::vector<std::size_t> m_scan;         ///< scratch of the dense forms
   std::vector<std::size_t> m_chosen;
   std::vector<double> m_action;
   double m_q_value = 0;

@@ -77,6 +77,7 @@ class test_battery {
   const nlohmann::json& scenario_ref(std::size_t s) const { return m_refs.at(s); }
   std::size_t episodes(std::size_t s) const { return m_episodes.at(s); }
   const soccer_problem& scoring() const noexcept { return m_scoring; }
+  const sim::scenario& scenario(std::size_t s) const { return *m_scenarios.at(s); }
 
   /// result[c][s]: controller c on scenario s, each (c, s) on its own clone of the controller,
   /// in parallel (threads <= 0: all cores); the same bytes at any thread count.

@@ -47,7 +47,15 @@ for m in config["methods"]:
             assert os.path.exists(os.path.join(d, "run", "stats.csv")), d
             assert os.path.exists(os.path.join(d, "run", "best.json")), d
     traces = os.path.join(report, "methods", m["name"], "seed-1", "traces")
-    assert sorted(os.listdir(traces)) == [t + ".csv" for t in config["test"]["traces"]], traces
+    assert sorted(os.listdir(traces)) == sorted(
+        [t + ".csv" for t in config["test"]["traces"]] +
+        [t + ".html" for t in config["test"]["traces"]]), traces
+    # Each replay page is self-contained and, for an evolved row, carries the graph.
+    for t in config["test"]["traces"]:
+        page = open(os.path.join(traces, t + ".html")).read()
+        assert "<html" in page.lower() and 'src="http' not in page and 'href="http' not in page, t
+        assert (m["kind"] == "evolve") == ('"graph":null' not in page), (m["name"], t)
+    assert f"methods/{m['name']}/seed-1/traces/" in open(os.path.join(report, "README.md")).read()
 # Costs: trained methods count steps, evolved ones evaluations; fixed controllers nothing.
 all_rows = {r["method"]: r for r in rows if r["scope"] == "all"}
 for m in config["methods"]:

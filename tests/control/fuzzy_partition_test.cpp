@@ -36,6 +36,23 @@ TEST(FuzzyPartition, MultiPartitionIsAProductGridOfUnitSum) {
   }
 }
 
+TEST(FuzzyPartition, ActiveListsExactlyTheFiringRulesInAscendingOrder) {
+  fuzzy_partition p(load_fuzzy_system("configs/fuzzy/rl-multi.fll"), "rl-multi.fll");
+  std::vector<double> w(p.rules(), 7.0);  // stale values must not survive
+  for (double a = -180.0; a <= 180.0; a += 7.0) {
+    sim::observation o = test::ball_at(a, 0.5);
+    o.wall_angle_deg = a / 3;
+    o.wall_distance_m = 0.01 + (a + 180.0) / 700.0;
+    p.firing(o, w);
+    std::vector<std::size_t> positive;
+    for (std::size_t r = 0; r < w.size(); ++r)
+      if (w[r] > 0.0) positive.push_back(r);
+    const auto active = p.active();
+    EXPECT_EQ(std::vector<std::size_t>(active.begin(), active.end()), positive) << a;
+    EXPECT_LE(active.size(), 8U) << a;  // two terms at most per input
+  }
+}
+
 TEST(FuzzyPartition, NamesRulesRowMajor) {
   fuzzy_partition p(load_fuzzy_system("configs/fuzzy/rl-pursuit-distance.fll"), "f");
   EXPECT_EQ(p.rule_name(0), "ball_angle is NL and ball_distance is N");

@@ -100,6 +100,94 @@ TEST(FuzzyRl, LearnsOnlineStateRoundTripsAndClonesAreIndependent) {
   }
 }
 
+nlohmann::json per_output(const char* partition, const char* mode = "greedy") {
+  return {{"id", "fuzzy-rl"},
+          {"params",
+           {{"partition", partition},
+            {"consequents", "per_output"},
+            {"mode", mode},
+            {"learner", {{"alpha", 0.2}, {"policy", {{"schedule", {{"start", 0.2}}}}}}}}}};
+}
+
+TEST(FuzzyRl, PerOutputConsequentsHoldOneSteeringAndOneSpeedValueSetPerRule) {
+  auto c = test::make(per_output("configs/fuzzy/rl-pursuit-speed.fll"));
+  auto& frl = dynamic_cast<fuzzy_rl_controller&>(*c);
+  ASSERT_NE(frl.speed_learner(), nullptr);
+  EXPECT_EQ(frl.learner().actions(), frl.actions().steering_deg.size());
+  EXPECT_EQ(frl.learner().outputs(), 1U);
+  EXPECT_EQ(frl.speed_learner()->actions(), frl.actions().speed_mps.size());
+  EXPECT_EQ(frl.speed_learner()->rules(), frl.learner().rules());
+  // The joint form of the same file has steering x speed candidates per rule.
+  auto joint = test::make(nlohmann::json{
+      {"id", "fuzzy-rl"}, {"params", {{"partition", "configs/fuzzy/rl-pursuit-speed.fll"}}}});
+  EXPECT_EQ(dynamic_cast<fuzzy_rl_controller&>(*joint).learner().actions(),
+            frl.actions().steering_deg.size() * frl.actions().speed_mps.size());
+  EXPECT_EQ(dynamic_cast<fuzzy_rl_controller&>(*joint).speed_learner(), nullptr);
+
+  c->reset({});
+  auto& steer_q = const_cast<rl::fuzzy_q_table&>(frl.learner().table());
+  auto& speed_q = const_cast<rl::fuzzy_q_table&>(frl.speed_learner()->table());
+  for (std::size_t i = 0; i < steer_q.rules(); ++i)
+    steer_q.q(i, i) = 1.0;
+  speed_q.q(3, 0) = 1.0;  // ZE crawls at the first speed, PS goes at the last
+  speed_q.q(4, frl.actions().speed_mps.size() - 1) = 1.0;
+  // 7.5 degrees: ZE (rule 3) and PS (rule 4) fire 0.5 each.
+  const auto cmd = c->act(test::ball_at(7.5, 0.5));
+  EXPECT_DOUBLE_EQ(cmd.steer_deg,
+                   0.5 * frl.actions().steering(3) + 0.5 * frl.actions().steering(4));
+  EXPECT_DOUBLE_EQ(cmd.speed_mps,
+                   0.5 * frl.actions().speed_mps.front() + 0.5 * frl.actions().speed_mps.back());
+  c->act(test::ball_at(10.0, 0.5));
+  EXPECT_EQ(c->describe_last_action(), "rule " + frl.partition().rule_name(4) +
+                                           " (phi 0.67) chose steering " +
+                                           frl.actions().steering_names[4] + ", speed " +
+                                           frl.actions().speed_names.back() + "; 2 rules fire");
+}
+
+TEST(FuzzyRl, PerOutputConsequentsLearnBothTablesAndRoundTripWhole) {
+  auto c = test::make(per_output("configs/fuzzy/rl-pursuit-speed.fll", "learning"));
+  const auto before = c->to_json();
+  ASSERT_TRUE(before.contains("steering") && before.contains("speed"));
+  const auto reward = reward_registry().create("pursuit", "reward");
+  const sim::world_def world;
+  sim::episode_options opt;
+  opt.steps = 600;
+  sim::episode_runner runner(world, opt);
+  const auto sc = sim::scenario_registry().create("random", "scenario", world);
+  sim::episode_hooks hooks;
+  hooks.reward = reward.get();
+  runner.run(*sc, *c, 3, 0, hooks);
+  const auto after = c->to_json();
+  EXPECT_NE(before.at("steering").at("table"), after.at("steering").at("table"));
+  EXPECT_NE(before.at("speed").at("table"), after.at("speed").at("table"));
+
+  auto copy = test::make(per_output("configs/fuzzy/rl-pursuit-speed.fll"));
+  copy->from_json(after);
+  EXPECT_EQ(copy->to_json().at("speed").at("table"), after.at("speed").at("table"));
+
+  // A bad speed table is refused by name and leaves the steering table as it was.
+  auto fresh = test::make(per_output("configs/fuzzy/rl-pursuit-speed.fll"));
+  const auto untouched = fresh->to_json();
+  nlohmann::json bad = after;
+  bad["speed"] = before.at("steering");
+  try {
+    fresh->from_json(bad);
+    FAIL();
+  } catch (const input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("state.speed"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(fresh->to_json(), untouched);
+  EXPECT_THROW(fresh->from_json(after.at("steering")), input_error);
+  // A joint controller does not take a per-output state, and per_output needs speed actions.
+  EXPECT_THROW(test::make("fuzzy-rl")->from_json(after), input_error);
+  try {
+    test::make(per_output("configs/fuzzy/rl-pursuit.fll"));
+    FAIL();
+  } catch (const input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("consequents"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RlFuzzified, QLearningOnTheWinningTermLearnsToTurnTowardsTheBall) {
   nlohmann::json j = read_json_file(test::source("configs/train/rl-fuzzified.json"));
   j["steps"] = 40000;

@@ -16,7 +16,9 @@ namespace gnp::control::test {
 struct totals {
   std::uint64_t balls = 0;
   std::uint64_t close = 0;
+  std::uint64_t contacts = 0;
   double mean_abs_angle_deg = 0.0;
+  double mean_speed_mps = 0.0;
 };
 
 /// `episodes` episodes of 1200 steps (continuous pursuit) of `ctrl` on `scenario`, seed 1.
@@ -28,14 +30,17 @@ inline totals run(const sim::controller& ctrl, const std::string& scenario,
   const auto sc = sim::scenario_registry().create(scenario, "scenario", world);
   const auto all = sim::run_episodes(world, opt, *sc, ctrl, 1, 0, episodes, 1);
   totals t;
-  double angle = 0.0, steps = 0.0;
+  double angle = 0.0, steps = 0.0, distance = 0.0;
   for (const auto& m : all) {
     t.balls += m.balls_reached;
     t.close += m.close_to_wall_steps;
+    t.contacts += m.wall_contacts;
     angle += m.abs_ball_angle_sum_deg;
     steps += static_cast<double>(m.steps);
+    distance += m.distance_m;
   }
   t.mean_abs_angle_deg = angle / steps;
+  t.mean_speed_mps = distance / (steps * world.dt_s);
   return t;
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <string>
+
 #include "control/model.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
@@ -24,7 +27,8 @@ std::string error_of(const nlohmann::json& j) {
 }
 
 TEST(TrainConfig, ShippedConfigsResolve) {
-  for (const char* n : {"fuzzy-rl", "rl-fuzzified", "fuzzy-rl-avoid", "fuzzy-rl-multi"}) {
+  for (const char* n : {"fuzzy-rl", "rl-fuzzified", "fuzzy-rl-avoid", "fuzzy-rl-multi",
+                        "fuzzy-rl-near-wall", "fuzzy-rl-pursuit-speed"}) {
     const auto c = shipped(n);
     EXPECT_EQ(c.controller.at("params").at("mode"), "learning") << n;
     EXPECT_EQ(c.resolved.at("controller"), c.controller);
@@ -67,6 +71,61 @@ TEST(Trainer, MultiBehaviourAvoidsWallsAndStillPursues) {
   const auto& c = multi.model.at("training").at("curve");
   EXPECT_LT(c.at("last_quarter").at("close_to_wall_steps").get<double>(),
             c.at("first_quarter").at("close_to_wall_steps").get<double>());
+}
+
+// The behaviour benchmarks of the flagship's trained nodes (docs/controllers.md, "Trained
+// nodes"): each trained with its shipped config and seed 1, 20 episodes of 1200 steps.
+
+const train_result& near_wall_node() {
+  static const train_result r = train(shipped("fuzzy-rl-near-wall"), 1);
+  return r;
+}
+
+TEST(TrainedNode, PursuitWithLearnedSpeedReachesMoreBallsThanAtFixedSpeed) {
+  const auto node = train(shipped("fuzzy-rl-pursuit-speed"), 1);
+  const auto fixed = train(shipped("fuzzy-rl"), 1);
+  const auto n = test::run(*node.controller, "test-set");
+  const auto f = test::run(*fixed.controller, "test-set");
+  EXPECT_GE(100 * n.balls, 105 * f.balls) << n.balls << " vs " << f.balls;
+  EXPECT_LT(n.mean_abs_angle_deg, 25.0);
+}
+
+TEST(TrainedNode, AvoidanceKeepsClearOfWallsFromCloseToWallStarts) {
+  const auto node = train(shipped("fuzzy-rl-avoid"), 1);
+  const auto t = test::run(*node.controller, "close-to-wall-1");
+  EXPECT_EQ(t.close, 0U);
+  EXPECT_EQ(t.contacts, 0U);
+  EXPECT_GT(t.mean_speed_mps, 0.5);
+}
+
+TEST(TrainedNode, NearWallApproachReachesBallsAtWallsWithoutContactAndSlowsThere) {
+  const auto& node = near_wall_node();
+  const auto wall = test::run(*node.controller, "close-to-wall-1");
+  const auto open = test::run(*node.controller, "test-set");
+  const auto flc = test::run(*test::make("flc-pursuit-avoid"), "close-to-wall-1");
+  const auto pursuit = test::run(*train(shipped("fuzzy-rl"), 1).controller, "close-to-wall-1");
+  EXPECT_LE(wall.contacts, 2U);  // at most 0.1 per episode
+  EXPECT_GE(10 * wall.balls, 12 * flc.balls) << wall.balls << " vs " << flc.balls;
+  EXPECT_LE(2 * wall.close, pursuit.close) << wall.close << " vs " << pursuit.close;
+  EXPECT_LT(wall.mean_speed_mps + 0.05, open.mean_speed_mps);  // speed is learned, not fixed
+  // In the open it keeps pace with the hand-calibrated controller.
+  EXPECT_GE(open.balls, test::run(*test::make("flc-pursuit-avoid"), "test-set").balls);
+}
+
+TEST(TrainedNode, JointSteeringSpeedActionsLearnFarWorseThanPerOutputConsequents) {
+  // Two 2.4M-step trainings: minutes under the sanitizers, which add nothing to this claim; the
+  // release build asserts it.
+  if (const char* profile = std::getenv("GNP_TEST_PROFILE");
+      profile && std::string(profile) == "sanitize")
+    GTEST_SKIP() << "behavioural comparison, run in the release build";
+  // The same partition, reward, steps and seed with one candidate per steering x speed pair.
+  train_config joint = shipped("fuzzy-rl-near-wall");
+  nlohmann::json raw = joint.resolved;
+  raw["controller"]["params"]["consequents"] = "joint";
+  joint = train_config::from_json(raw);
+  const auto j = test::run(*train(joint, 1).controller, "close-to-wall-1");
+  const auto p = test::run(*near_wall_node().controller, "close-to-wall-1");
+  EXPECT_LE(10 * j.balls, 6 * p.balls) << j.balls << " vs " << p.balls;
 }
 
 TEST(Trainer, EpisodesEndingOnAReachStillSpendAllTheSteps) {

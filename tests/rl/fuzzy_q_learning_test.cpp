@@ -124,6 +124,48 @@ TEST(FuzzyQLearning, GreedyEvaluationAndMultiDimensionalActions) {
   EXPECT_DOUBLE_EQ(f.value(w), 1.0);
 }
 
+TEST(FuzzyQLearning, SparseFormsGiveTheBitsOfTheDenseOnes) {
+  learner_params p;
+  p.alpha = 0.3;
+  p.gamma = 0.9;
+  p.lambda = 0.7;
+  p.policy = policy::epsilon_greedy(0.4);
+  fuzzy_q_learning dense(6, {-1.0, 0.0, 1.0}, p);
+  fuzzy_q_learning sparse = dense;
+  rng rd = rng::stream(5, {}), rs = rng::stream(5, {});
+  auto draw = [](std::uint64_t step, std::vector<double>& w, std::vector<std::size_t>& active) {
+    w.assign(6, 0.0);
+    active.clear();
+    const std::size_t first = step % 5;  // two neighbouring rules fire
+    w[first] = 0.25 + 0.1 * static_cast<double>(step % 3);
+    w[first + 1] = 1.0 - w[first];
+    active = {first, first + 1};
+  };
+  std::vector<double> w, w2;
+  std::vector<std::size_t> a, a2;
+  draw(0, w, a);
+  for (std::uint64_t step = 0; step < 200; ++step) {
+    const auto ud = dense.select(w, rd);
+    const double dense_u = ud[0];
+    const auto us = sparse.select(w, a, rs);
+    EXPECT_EQ(dense_u, us[0]) << step;
+    draw(step + 1, w2, a2);
+    const double r = static_cast<double>(step % 7) - 3.0;
+    dense.update(r, w2);
+    sparse.update(r, w2, a2);
+    EXPECT_EQ(dense.td_error(), sparse.td_error()) << step;
+    std::swap(w, w2);
+    std::swap(a, a2);
+  }
+  EXPECT_EQ(dense.table(), sparse.table());
+  const auto gd = dense.greedy(w, rd);
+  const double greedy_dense = gd[0];
+  EXPECT_EQ(greedy_dense, sparse.greedy(w, a, rs)[0]);
+  EXPECT_EQ(dense.chosen()[a[0]], sparse.chosen()[a[0]]);
+  EXPECT_EQ(std::vector<double>(dense.firing().begin(), dense.firing().end()),
+            std::vector<double>(sparse.firing().begin(), sparse.firing().end()));
+}
+
 TEST(FuzzyQLearning, RejectsBadFiringStrengths) {
   fuzzy_q_learning f = make(0.0);
   rng r(1);

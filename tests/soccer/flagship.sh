@@ -10,6 +10,13 @@ import json, re, sys
 text = open(sys.argv[1]).read()
 c = json.loads(re.sub(r"^\s*//.*$", "", text, flags=re.M))
 c["population_size"] = 16
+# Short node training: the pipeline is under test here, not the behaviours (docs/controllers.md).
+for entry in c["genome"]["params"]["library"]:
+    if isinstance(entry, dict) and entry.get("id") == "controller":
+        ctrl = entry["params"]["controller"]
+        if isinstance(ctrl, dict) and ctrl.get("id") == "trained":
+            train = ctrl["params"]["train"]
+            train["steps"], train["epsilon"]["steps"] = 20000, 15000
 c["genome"]["params"]["nodes_per_function"] = 2
 p = c["problem"]["params"]
 p["episodes"] = 2
@@ -34,6 +41,7 @@ PYEOF
 "$GNP" run --config small.json --threads 1 --out A >A.out 2>A.err
 grep -q "training node model fuzzy-rl " A.err || fail "the pursuit node model was not trained"
 grep -q "training node model fuzzy-rl-avoid" A.err || fail "the avoidance node model was not trained"
+grep -q "training node model fuzzy-rl-multi" A.err || fail "the near-wall node model was not trained"
 ls A/models/fuzzy-rl-*.json >/dev/null || fail "no cached models in A/models"
 [[ $(wc -l <A/stats.csv) -eq 6 ]] || fail "expected 5 generations (the budget), got $(wc -l <A/stats.csv) rows"
 "$PY" - A/stats.csv <<'PYEOF' || fail "hill-climbing evaluations are not counted"
