@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -57,13 +58,17 @@ TEST(CompareConfig, DefaultsFillEverythingButMethodsAndScoring) {
   EXPECT_FALSE(c.quick_applied);
 }
 
+/// Method paths are relative to the source tree, as for every shipped config.
+struct in_source_tree {
+  std::filesystem::path was = std::filesystem::current_path();
+  in_source_tree() { std::filesystem::current_path(GNP_SOURCE_DIR); }
+  ~in_source_tree() { std::filesystem::current_path(was); }
+  in_source_tree(const in_source_tree&) = delete;
+  in_source_tree& operator=(const in_source_tree&) = delete;
+};
+
 TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
-  // Method paths are relative to the source tree, as for every shipped config.
-  struct in_source_tree {
-    std::filesystem::path was = std::filesystem::current_path();
-    in_source_tree() { std::filesystem::current_path(GNP_SOURCE_DIR); }
-    ~in_source_tree() { std::filesystem::current_path(was); }
-  } cd;
+  const in_source_tree cd;
   json raw = read_json_file("configs/compare.json");
   // The flagship variant without hill-climbing may not exist yet in this tree.
   if (!std::filesystem::exists("configs/gnp-frl-no-hc.json")) {
@@ -84,6 +89,30 @@ TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
   const json& raw_fitness = flagship.at("problem").at("params").at("fitness");
   EXPECT_EQ(c.scoring_problem.at("params").at("fitness").at("id"),
             raw_fitness.is_string() ? raw_fitness : raw_fitness.at("id"));
+}
+
+TEST(CompareConfig, TheFlagshipSuiteIsTheFullSuiteRestrictedToItsRows) {
+  // Same inputs, same method-seed folders: the two reports can share them.
+  const in_source_tree cd;
+  const compare_config full =
+      compare_config::from_json(read_json_file("configs/compare.json"), "configs/compare.json");
+  const compare_config part = compare_config::from_json(
+      read_json_file("configs/compare-flagship.json"), "configs/compare-flagship.json");
+  EXPECT_EQ(part.seeds, full.seeds);
+  EXPECT_EQ(part.scoring_problem, full.scoring_problem);
+  EXPECT_EQ(part.scenarios, full.scenarios);
+  EXPECT_EQ(part.traces, full.traces);
+  EXPECT_EQ(part.overrides, full.overrides);
+  EXPECT_EQ(part.reference, "gnp-frl");
+  ASSERT_GE(part.methods.size(), 6U);
+  for (const compare_method& m : part.methods) {
+    const auto it = std::find_if(full.methods.begin(), full.methods.end(),
+                                 [&](const compare_method& f) { return f.name == m.name; });
+    ASSERT_NE(it, full.methods.end()) << m.name;
+    EXPECT_EQ(it->kind, m.kind) << m.name;
+    EXPECT_EQ(it->config, m.config) << m.name;
+    EXPECT_EQ(it->controller, m.controller) << m.name;
+  }
 }
 
 TEST(CompareConfig, SeedsAreACountOrAListOfDistinctSeeds) {
