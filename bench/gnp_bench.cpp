@@ -57,11 +57,9 @@ void BM_gnp_control_step(benchmark::State& state) {
 }
 BENCHMARK(BM_gnp_control_step);
 
-void BM_gnp_rl_controlled_step(benchmark::State& state) {
-  const nlohmann::json resolved_problem =
-      problem_registry<evo::gnp_genome>().resolve(config().at("problem"), "problem");
-  const soccer::soccer_problem prob(resolved_problem.at("params"), space());
-  evo::gnp_genome g = genome();
+/// Evaluations of `g` on the episodes of successive generations, counted in control steps.
+void evaluate_repeatedly(benchmark::State& state, const soccer::soccer_problem& prob,
+                         evo::gnp_genome& g) {
   std::uint64_t steps = 0;
   std::uint64_t generation = 0;
   for (auto _ : state) {
@@ -75,6 +73,14 @@ void BM_gnp_rl_controlled_step(benchmark::State& state) {
       static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
       benchmark::Counter::kIs1000);
   state.SetItemsProcessed(static_cast<std::int64_t>(steps));
+}
+
+void BM_gnp_rl_controlled_step(benchmark::State& state) {
+  const nlohmann::json resolved_problem =
+      problem_registry<evo::gnp_genome>().resolve(config().at("problem"), "problem");
+  const soccer::soccer_problem prob(resolved_problem.at("params"), space());
+  evo::gnp_genome g = genome();
+  evaluate_repeatedly(state, prob, g);
 }
 BENCHMARK(BM_gnp_rl_controlled_step)->Unit(benchmark::kMillisecond);
 
@@ -99,19 +105,7 @@ void BM_flagship_controlled_step(benchmark::State& state) {
   const soccer::soccer_problem prob(resolved_problem.at("params"), flagship_space());
   rng r(static_cast<std::uint64_t>(state.range(0)));
   evo::gnp_genome g = flagship_space().random(r);
-  std::uint64_t steps = 0;
-  std::uint64_t generation = 0;
-  for (auto _ : state) {
-    const eval_context ctx{1, generation++, 0, tag("evaluate")};
-    const soccer::soccer_run run = prob.run(g, ctx);
-    for (const auto& e : run.episodes)
-      steps += e.steps;
-    benchmark::DoNotOptimize(run.result.fitness);
-  }
-  state.counters["ns_per_step"] = benchmark::Counter(
-      static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
-      benchmark::Counter::kIs1000);
-  state.SetItemsProcessed(static_cast<std::int64_t>(steps));
+  evaluate_repeatedly(state, prob, g);
 }
 BENCHMARK(BM_flagship_controlled_step)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 

@@ -68,18 +68,27 @@ TEST(FuzzyRl, DescribesTheStrongestRuleAndItsChosenAction) {
                                            "; 1 rule fires");
 }
 
+/// 600-step episodes on `random` starts, run seed 3, rewarded for pursuit: online learning.
+struct pursuit_episodes {
+  reward_ptr reward = reward_registry().create("pursuit", "reward");
+  sim::world_def world;
+  sim::scenario_ptr scenario = sim::scenario_registry().create("random", "scenario", world);
+
+  void run(sim::controller& c, std::uint64_t episode) const {
+    sim::episode_options opt;
+    opt.steps = 600;
+    sim::episode_runner runner(world, opt);
+    sim::episode_hooks hooks;
+    hooks.reward = reward.get();
+    runner.run(*scenario, c, 3, episode, hooks);
+  }
+};
+
 TEST(FuzzyRl, LearnsOnlineStateRoundTripsAndClonesAreIndependent) {
   auto c = test::make(learning("fuzzy-rl"));
   const auto before = c->to_json();
-  const auto reward = reward_registry().create("pursuit", "reward");
-  const sim::world_def world;
-  sim::episode_options opt;
-  opt.steps = 600;
-  sim::episode_runner runner(world, opt);
-  const auto sc = sim::scenario_registry().create("random", "scenario", world);
-  sim::episode_hooks hooks;
-  hooks.reward = reward.get();
-  runner.run(*sc, *c, 3, 0, hooks);
+  const pursuit_episodes episodes;
+  episodes.run(*c, 0);
   const auto after = c->to_json();
   EXPECT_NE(before.at("table"), after.at("table"));
 
@@ -87,7 +96,7 @@ TEST(FuzzyRl, LearnsOnlineStateRoundTripsAndClonesAreIndependent) {
   copy->from_json(after);
   EXPECT_EQ(copy->to_json().at("table"), after.at("table"));
   auto clone = c->clone();
-  runner.run(*sc, *c, 3, 1, hooks);
+  episodes.run(*c, 1);
   EXPECT_EQ(clone->to_json(), after);  // the clone did not see episode 1
   EXPECT_NE(c->to_json(), after);
 
@@ -148,15 +157,8 @@ TEST(FuzzyRl, PerOutputConsequentsLearnBothTablesAndRoundTripWhole) {
   auto c = test::make(per_output("configs/fuzzy/rl-pursuit-speed.fll", "learning"));
   const auto before = c->to_json();
   ASSERT_TRUE(before.contains("steering") && before.contains("speed"));
-  const auto reward = reward_registry().create("pursuit", "reward");
-  const sim::world_def world;
-  sim::episode_options opt;
-  opt.steps = 600;
-  sim::episode_runner runner(world, opt);
-  const auto sc = sim::scenario_registry().create("random", "scenario", world);
-  sim::episode_hooks hooks;
-  hooks.reward = reward.get();
-  runner.run(*sc, *c, 3, 0, hooks);
+  const pursuit_episodes episodes;
+  episodes.run(*c, 0);
   const auto after = c->to_json();
   EXPECT_NE(before.at("steering").at("table"), after.at("steering").at("table"));
   EXPECT_NE(before.at("speed").at("table"), after.at("speed").at("table"));
