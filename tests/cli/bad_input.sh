@@ -29,10 +29,10 @@ expect_bad_input "stop.generations: must be >= 1, got 0" "$GNP" run --config "$S
 expect_bad_input "checkpoint.format: must be one of json, cbor" "$GNP" run --config "$SRC/configs/rastrigin.json" --checkpoint-format xml --out x
 expect_bad_input "unknownfit.json: problem.id" "$GNP" config validate unknownfit.json
 [[ ! -e x ]] || fail "a refused run left a directory behind"
-# The shipped experiment configs and the documented default validate (compare.json is a suite
-# of them, checked by gnp compare's own tests).
+# The shipped experiment configs and the documented default validate (compare.json and
+# compare-flagship.json are suites of them, checked by gnp compare's own tests).
 for c in "$SRC"/configs/*.json; do
-  [[ $(basename "$c") == compare.json ]] && continue
+  [[ $(basename "$c") == compare*.json ]] && continue
   "$GNP" config validate "$c" >/dev/null || fail "$c does not validate"
 done
 "$GNP" config default >default.json
