@@ -196,7 +196,12 @@ std::span<const double> fuzzy_q_learning::greedy(std::span<const double> firing,
 
 double fuzzy_q_learning::value(std::span<const double> firing) {
   scan(firing);
-  normalise(firing, m_scan, m_next_phi, m_next_active);
+  return value(firing, m_scan);
+}
+
+double fuzzy_q_learning::value(std::span<const double> firing,
+                               std::span<const std::size_t> active) {
+  normalise(firing, active, m_next_phi, m_next_active);
   double v = 0;
   for (const std::size_t i : m_next_active)
     v += m_next_phi[i] * m_table.q.max(i);
@@ -217,10 +222,7 @@ void fuzzy_q_learning::update(double reward, std::span<const double> next_firing
 void fuzzy_q_learning::update(double reward, std::span<const double> next_firing,
                               std::span<const std::size_t> next_active) {
   if (!m_pending) throw std::logic_error("fuzzy_q_learning: update without a select");
-  normalise(next_firing, next_active, m_next_phi, m_next_active);
-  double v = 0;
-  for (const std::size_t i : m_next_active)
-    v += m_next_phi[i] * m_table.q.max(i);
+  const double v = value(next_firing, next_active);
   learn(reward + m_params.gamma * v - m_q_value);
   m_e.apply(m_table.q.values(), m_params.alpha * m_delta, m_params.gamma * m_params.lambda);
   m_pending = false;

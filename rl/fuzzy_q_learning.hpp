@@ -105,6 +105,8 @@ class fuzzy_q_learning {
   double td_error() const noexcept { return m_delta; }
   /// V(x) = sum_i phi_i max_j q[i][j] for the firing strengths given.
   double value(std::span<const double> firing);
+  /// As value, with the rules that fire (as for select).
+  double value(std::span<const double> firing, std::span<const std::size_t> active);
   /// The normalised firing strengths and chosen candidates of the last `select`.
   std::span<const double> firing() const noexcept { return m_phi; }
   std::span<const std::size_t> chosen() const noexcept { return m_chosen; }
