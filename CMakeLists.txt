@@ -18,9 +18,18 @@ option(GNP_BUILD_TESTS "Build the GoogleTest suites" ${gnp_top_level})
 option(GNP_BUILD_BENCH "Build the benchmarks" ${gnp_top_level})
 option(GNP_WERROR "Treat warnings as errors" OFF)
 option(GNP_WITH_MPI "Build the MPI island transport" OFF)
+option(GNP_UNITY_BUILD "Compile each target as one batch of its sources (faster clean builds)" OFF)
 set(GNP_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
 
 include(cmake/gnp.cmake)
+
+# Most of a clean build is spent instantiating and optimising the same nlohmann/json and
+# GoogleTest templates in every file; one batch per target does it once, which halves the
+# build. The scripts turn it on; an incremental build of one edited file is faster without it.
+if(GNP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)

@@ -157,10 +157,6 @@ json read_method_file(const fs::path& file, const std::string& field) {
   return j;
 }
 
-input_error in_file(const std::string& file, const input_error& e) {
-  return input_error(file + (e.where().empty() ? "" : ": " + e.where()), e.detail());
-}
-
 std::vector<std::uint64_t> parse_seeds(const json& j) {
   std::vector<std::uint64_t> out;
   if (j.is_number()) {
@@ -257,7 +253,7 @@ compare_method parse_method(const json& given, const std::string& path,
       else
         check_evolution_config(raw);
     } catch (const input_error& e) {
-      throw in_file(out.config.string(), e);
+      throw e.in_file(out.config.string());
     }
   }
   out.features = features_schema().resolve(m.at("features"), join_path(path, "features"));
@@ -342,7 +338,7 @@ compare_config compare_config::from_json(const json& j, const std::string& where
     c.quick = quick_schema().resolve(r.at("quick"), "quick");
     return c;
   } catch (const input_error& e) {
-    throw in_file(where, e);
+    throw e.in_file(where);
   }
 }
 

@@ -37,10 +37,6 @@ suite_test::suite_test(const compare_config& c) : space(json::object()) {
 
 namespace {
 
-input_error in_file(const std::string& file, const input_error& e) {
-  return input_error(file + (e.where().empty() ? "" : ": " + e.where()), e.detail());
-}
-
 std::uint64_t stats_evaluations(const fs::path& stats_csv) {
   std::istringstream in(read_text_file(stats_csv));
   std::string header, line, last;
@@ -90,7 +86,7 @@ int evolve(const compare_options& o, const method_seed& ms, std::ostream& log) {
   try {
     resolved = resolve_config(ms.inputs.at("config"));
   } catch (const input_error& e) {
-    throw in_file(file, e);
+    throw e.in_file(file);
   }
   run_request request;
   request.settings.dir = ms.dir / "run";
@@ -103,7 +99,7 @@ int evolve(const compare_options& o, const method_seed& ms, std::ostream& log) {
   try {
     return soccer::run_or_resume(resolved, request, ro);
   } catch (const input_error& e) {
-    throw in_file(file, e);
+    throw e.in_file(file);
   }
 }
 
@@ -169,7 +165,7 @@ int make_method_seed(const compare_config& c, const compare_options& o, const su
       try {
         tc = control::train_config::from_json(ms.inputs.at("config"));
       } catch (const input_error& e) {
-        throw in_file(m.config.string(), e);
+        throw e.in_file(m.config.string());
       }
       std::vector<control::train_result> runs;
       runs.push_back(control::train(tc, tc.seed));

@@ -101,7 +101,7 @@ void add(const char* id, const char* doc, const char* default_system) {
        }});
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool flc_controller_registered = [] {
   add("flc-pursuit",
       "hand-calibrated fuzzy ball pursuit: steering and speed from the ball angle and distance",
       "configs/fuzzy/flc-pursuit.fll");

@@ -28,7 +28,7 @@ fuzzy::system load(const nlohmann::json& p, const char* key) {
   }
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool flc_pursuit_avoid_registered = [] {
   sim::controller_registry().add(
       {"flc-pursuit-avoid",
        "fuzzy ball pursuit with wall avoidance: pursuit and avoidance systems blended by a fuzzy "

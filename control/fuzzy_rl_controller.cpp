@@ -146,7 +146,7 @@ void fuzzy_rl_controller::from_json(const nlohmann::json& state) {
 
 namespace {
 
-void add(const char* id, const char* doc, const char* partition) {
+void add_fuzzy_rl(const char* id, const char* doc, const char* partition) {
   gnp::schema s = rl_controller_params::schema(partition);
   s.string("consequents", "joint", {"joint", "per_output"},
            "with speed actions: joint (one candidate per steering x speed pair) or per_output "
@@ -160,15 +160,18 @@ void add(const char* id, const char* doc, const char* partition) {
        }});
 }
 
-[[maybe_unused]] const bool registered = [] {
-  add("fuzzy-rl",
+[[maybe_unused]] const bool fuzzy_rl_controller_registered = [] {
+  add_fuzzy_rl(
+      "fuzzy-rl",
       "Fuzzy-RL ball pursuit (fuzzy Q-learning over the ball angle partition); steering is the "
       "firing-weighted inferred action",
       "configs/fuzzy/rl-pursuit.fll");
-  add("fuzzy-rl-avoid",
+  add_fuzzy_rl(
+      "fuzzy-rl-avoid",
       "Fuzzy-RL wall avoidance (fuzzy Q-learning over the nearest wall's angle and distance)",
       "configs/fuzzy/rl-avoid.fll");
-  add("fuzzy-rl-multi",
+  add_fuzzy_rl(
+      "fuzzy-rl-multi",
       "Fuzzy-RL pursuit with wall avoidance (fuzzy Q-learning over ball angle, wall angle and "
       "wall distance)",
       "configs/fuzzy/rl-multi.fll");

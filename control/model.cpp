@@ -56,7 +56,7 @@ sim::controller_ptr load_model(const std::string& path, const std::string& mode)
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool model_registered = [] {
   gnp::param_spec file;
   file.name = "file";
   file.type = gnp::param_type::string;

@@ -122,7 +122,7 @@ std::vector<std::filesystem::path> save_models(const std::filesystem::path& dir)
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool model_cache_registered = [] {
   gnp::param_spec train_spec;
   train_spec.name = "train";
   train_spec.type = gnp::param_type::any;

@@ -42,7 +42,7 @@ void rl_fuzzified_controller::end_episode(const sim::observation&) {
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool rl_fuzzified_controller_registered = [] {
   sim::controller_registry().add(
       {"rl-fuzzified",
        "RL with fuzzified input: Q-learning on the winning fuzzy term of the ball angle, actions "

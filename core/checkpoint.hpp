@@ -45,6 +45,7 @@ struct checkpoint_policy {
   int keep_last = 3;            ///< the newest ones always kept
   int keep_every = 0;           ///< also keep generations divisible by this; 0: none
   std::string format = "json";  ///< "json" or "cbor"
+  int every = 1;                ///< write generations divisible by this (and the last one)
 };
 
 /// `gen-000042.json`

@@ -31,6 +31,11 @@ class input_error : public std::runtime_error {
     return input_error(prefix + (index ? "" : ".") + m_where, m_detail);
   }
 
+  /// The same error located in `file`: `file: where: detail`.
+  input_error in_file(const std::string& file) const {
+    return input_error(file + (m_where.empty() ? "" : ": " + m_where), m_detail);
+  }
+
  private:
   std::string m_where;
   std::string m_detail;

@@ -83,6 +83,9 @@ const schema& checkpoint_schema() {
     t.integer("keep_every", 10, 0, std::nullopt,
               "also keep every generation divisible by this; 0: none");
     t.string("format", "json", {"json", "cbor"}, "checkpoint encoding");
+    t.integer("every", 1, 1, std::nullopt,
+              "write the checkpoint of every generation divisible by this, and always the last "
+              "one (at a stop or a signal); not part of the identity");
     return t;
   }();
   return s;
@@ -100,12 +103,19 @@ nlohmann::json resolve_common_fields(const nlohmann::json& config) {
   if (!after.is_array()) throw input_error("after_run", "must be an array of steps");
   for (std::size_t i = 0; i < after.size(); ++i)
     out["after_run"][i] = after_run_registry().resolve(after[i], join_path("after_run", i));
-  if (out.at("islands").is_null())
+  if (out.at("islands").is_null()) {
     out.erase("islands");
-  else
+  } else {
+    const auto every = out.at("checkpoint").at("every").get<long long>();
+    // Each manifest names every island's checkpoint of one generation (core/islands/manifest.hpp).
+    if (every != 1)
+      throw input_error(
+          "checkpoint.every",
+          "an island run writes a checkpoint every generation, got " + std::to_string(every));
     out["islands"] =
         resolve_islands(out.at("islands"), out.at("population_size").get<std::size_t>(),
                         out.at("checkpoint").at("keep_last").get<long long>());
+  }
   return out;
 }
 
@@ -148,6 +158,8 @@ std::string config_identity_hash(const nlohmann::json& resolved) {
   nlohmann::json identity = resolved;
   identity.erase("stop");
   identity.erase("after_run");
+  // How often the state is saved does not change what the run computes.
+  if (identity.contains("checkpoint")) identity["checkpoint"].erase("every");
   // How long islands wait for each other is a property of the machine, not of the experiment.
   if (identity.contains("islands")) identity["islands"].erase("timeout_seconds");
   return sha256_hex(identity.dump());

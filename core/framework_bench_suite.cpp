@@ -60,7 +60,7 @@ int calibrate_iterations(double target_seconds) {
   }
 }
 
-nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
+nlohmann::json run_framework_suite(const bench_options& o, std::ostream& table) {
   nlohmann::json out;
   const int population = 300;
   const int generations = o.quick ? 4 : 30;
@@ -169,9 +169,9 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
   return out;
 }
 
-[[maybe_unused]] const bool registered = [] {
-  add_bench_suite(
-      {"framework", "engine overhead per generation and evaluation thread scaling", run_suite});
+[[maybe_unused]] const bool framework_bench_suite_registered = [] {
+  add_bench_suite({"framework", "engine overhead per generation and evaluation thread scaling",
+                   run_framework_suite});
   return true;
 }();
 

@@ -175,7 +175,7 @@ mutation_rates rates_from(const nlohmann::json& p) {
   return m;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool gnp_operators_registered = [] {
   crossover_registry<G>().add(
       {"gnp_crossover", "Uniform node-wise crossover: nodes swapped with probability Pc.",
        schema().number("probability", 0.1, 0.0, 1.0, "Pc: probability per node of a swap"),

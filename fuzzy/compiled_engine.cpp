@@ -8,15 +8,6 @@ namespace gnp::fuzzy {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
-
-double clip(double x, double lo, double hi) {
-  if (x > hi) return hi;
-  if (x < lo) return lo;
-  return x;
-}
-
 template <class E>
 std::int8_t code(const std::optional<E>& e) {
   return e ? static_cast<std::int8_t>(*e) : std::int8_t{-1};

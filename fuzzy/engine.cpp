@@ -7,16 +7,6 @@
 
 namespace gnp::fuzzy {
 
-namespace {
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-double clip(double x, double lo, double hi) {
-  if (x > hi) return hi;
-  if (x < lo) return lo;
-  return x;
-}
-}  // namespace
-
 engine::engine(fuzzy::system s) : m_system(std::move(s)) {
   validate(m_system);
   m_inputs.assign(m_system.inputs.size(), nan);

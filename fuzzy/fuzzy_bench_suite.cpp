@@ -139,7 +139,7 @@ nlohmann::json run_suite(const bench_options& opt, std::ostream& table) {
           {"checksum", sink}};
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool fuzzy_bench_suite_registered = [] {
   add_bench_suite({"fuzzy",
                    "ns per inference of the compiled and interpreted fuzzy engines (ball pursuit)",
                    run_suite});

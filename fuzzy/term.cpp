@@ -11,9 +11,6 @@ namespace gnp::fuzzy {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf = std::numeric_limits<double>::infinity();
-
 struct kind_info {
   term_kind kind;
   std::string_view name;

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -26,6 +27,17 @@
 #include <vector>
 
 namespace gnp::fuzzy {
+
+// fuzzylite's "no value" and unbounded range ends, which FLL files and the engines use freely.
+inline constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double inf = std::numeric_limits<double>::infinity();
+
+/// `x` limited to [lo, hi] as a locked range does it; NaN (no value) stays NaN.
+inline double clip(double x, double lo, double hi) {
+  if (x > hi) return hi;
+  if (x < lo) return lo;
+  return x;
+}
 
 enum class term_kind {
   triangle,

@@ -4,8 +4,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh build
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_TESTS=OFF \
-  -DGNP_BUILD_BENCH=OFF >/dev/null
+  -DGNP_BUILD_BENCH=OFF -DGNP_UNITY_BUILD=ON "${launcher[@]}" >/dev/null
 cmake --build build/release --target gnp
 # A run directory of its own unless the arguments name one.
 for arg in "$@"; do

@@ -13,38 +13,58 @@ scripts/deps.sh test
 jobs=$(nproc)
 # Open MPI refuses to run as root unless told that it is meant (CI containers run as root).
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# Unity batches halve a clean build (CMakeLists.txt); a compiler cache is used when the machine
+# has one and is never needed.
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 configure() {  # dir, extra cmake args...
   local dir=$1
   shift
-  cmake -S . -B "$dir" -G Ninja -DGNP_WERROR=ON -DGNP_BUILD_TESTS=ON "$@" >/dev/null
+  cmake -S . -B "$dir" -G Ninja -DGNP_WERROR=ON -DGNP_BUILD_TESTS=ON -DGNP_UNITY_BUILD=ON \
+    "${launcher[@]}" "$@" >/dev/null
+}
+# Wall time per stage, printed at the end: what a change costs to check.
+stage_times=()
+stage_start=$SECONDS
+stage_name=""
+stage() {  # name
+  if [[ -n $stage_name ]]; then stage_times+=("$stage_name $((SECONDS - stage_start)) s"); fi
+  stage_name=$1
+  stage_start=$SECONDS
+  echo "== $1 ($(date +%T))"
 }
 
-echo "== format check"
+stage "format check"
 mapfile -t sources < <(git ls-files '*.cpp' '*.hpp' 2>/dev/null || find . -name '*.[ch]pp' -not -path './build*')
 if ((${#sources[@]})); then clang-format --dry-run --Werror "${sources[@]}"; fi
 
-echo "== release build ($(date +%T))"
+stage "release build"
 configure build/release -DCMAKE_BUILD_TYPE=Release -DGNP_BUILD_BENCH=ON -DGNP_WITH_MPI=ON
 cmake --build build/release -j "$jobs"
+stage "release tests"
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 
-echo "== address,undefined build ($(date +%T))"
+stage "address,undefined build"
 # Sanitizer builds: -O1 with line tables only compiles fast and still gives exact stack traces;
 # assertions stay on.
 sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
   -DGNP_BUILD_BENCH=OFF)
 configure build/asan "${sanitizer_flags[@]}" -DGNP_SANITIZE=address,undefined
 cmake --build build/asan -j "$jobs"
+stage "address,undefined tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   GNP_TEST_PROFILE=sanitize ctest --test-dir build/asan --output-on-failure -j "$jobs"
 
-echo "== thread build ($(date +%T))"
+stage "thread build"
 configure build/tsan "${sanitizer_flags[@]}" -DGNP_SANITIZE=thread
 # Only what the thread tests run: the command and the test binaries with Parallel or Threads
 # suites (tests/{core,control,fitness,sim,soccer}); the rest is covered by the two builds above.
 cmake --build build/tsan -j "$jobs" --target gnp gnp_core_tests gnp_control_tests \
   gnp_fitness_tests gnp_sim_tests gnp_soccer_tests
+stage "thread tests"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
 
-echo "== all test builds passed ($(date +%T))"
+stage "done"
+echo "== all test builds passed ($(date +%T)); wall time per stage:"
+printf '   %s\n' "${stage_times[@]}"

@@ -83,7 +83,7 @@ nlohmann::json run_suite(const bench_options& opt, std::ostream& table) {
           {"results", results}};
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool sim_bench_suite_registered = [] {
   add_bench_suite({"sim",
                    "simulator control steps per second with sensors and the pursue controller",
                    run_suite});

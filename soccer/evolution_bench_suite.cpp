@@ -113,7 +113,7 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
   return out;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool evolution_bench_suite_registered = [] {
   add_bench_suite({"evolution",
                    "GNP-RL pursuit: evaluations/s, control steps/s, time per stage, thread "
                    "scaling",

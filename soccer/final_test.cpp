@@ -198,7 +198,7 @@ class soccer_test_step final : public after_run_step {
   soccer_test_options m_options;
 };
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool final_test_registered = [] {
   after_run_registry().add(
       {"soccer_test",
        "tests a soccer run's fittest individual and reference controllers on the same starts",

@@ -18,7 +18,7 @@ sim::controller_ptr run_individual_controller(const std::filesystem::path& run_d
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool gnp_run_controller_registered = [] {
   gnp::param_spec run;
   run.name = "run";
   run.type = gnp::param_type::string;

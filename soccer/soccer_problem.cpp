@@ -91,7 +91,7 @@ soccer_run soccer_problem::run_episodes(sim::controller& controller, std::uint64
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool soccer_problem_registered = [] {
   problem_registry<evo::gnp_genome>().add(
       {"soccer",
        "GNP controllers on the field simulator: E episodes from the generation's starts, scored "

@@ -60,7 +60,7 @@ nlohmann::json derive_node_training_seeds(nlohmann::json config, std::uint64_t r
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool trained_nodes_registered = [] {
   add_config_preparer("gnp", derive_node_training_seeds);
   return true;
 }();

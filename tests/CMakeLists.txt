@@ -38,3 +38,15 @@ foreach(dir ${test_folders})
     set_tests_properties(Cli.${folder}.${name} PROPERTIES TIMEOUT 900)
   endforeach()
 endforeach()
+# ctest starts the costliest tests first only once it has timed them; on a clean build it would
+# start the longest scenario last and run it alone at the end (2.5 of the 3 minutes of the
+# sanitizer suite). Scenarios cost more than unit tests; the comparison most of all.
+get_property(gnp_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${gnp_all_tests})
+  if(t MATCHES "^Cli\\.")
+    set_tests_properties(${t} PROPERTIES COST 10)
+  endif()
+endforeach()
+if(TEST Cli.compare.compare_quick)
+  set_tests_properties(Cli.compare.compare_quick PROPERTIES COST 1000)
+endif()

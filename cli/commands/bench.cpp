@@ -51,7 +51,7 @@ int bench(const bench_cli_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool bench_registered = [] {
   add_command({"bench", "Measure throughput (suites: framework, sim, fuzzy, evolution, ...)", 70,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<bench_cli_options>();

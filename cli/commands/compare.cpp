@@ -50,7 +50,7 @@ int compare(const compare_options& o) {
   return status;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool compare_registered = [] {
   add_command({"compare", "Run every method over seeds on the same tests and write a report", 60,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<compare_options>();

@@ -71,7 +71,7 @@ int list(const list_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool config_registered = [] {
   add_command({"config", "Print the default config, or validate a config file", 80,
                [](CLI::App& app) -> action {
                  app.require_subcommand(1);

@@ -222,7 +222,7 @@ int run_eval(const eval_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool eval_registered = [] {
   add_command({"eval", "Evaluate a controller over episodes and report averaged metrics", 45,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<eval_options>();

@@ -163,7 +163,7 @@ int fuzzy_eval(const fuzzy_eval_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool fuzzy_registered = [] {
   add_command(
       {"fuzzy", "Evaluate fuzzy systems (FLL or JSON)", 60, [](CLI::App& app) -> action {
          app.require_subcommand(1);

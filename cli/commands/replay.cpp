@@ -201,7 +201,7 @@ int run_replay(const replay_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool replay_registered = [] {
   add_command(
       {"replay", "Write an offline HTML replay of a trace, or of episodes it records first", 48,
        [](CLI::App& app) -> action {

@@ -29,6 +29,7 @@ struct run_options {
   std::optional<long long> generations;
   std::optional<long long> max_evaluations;
   std::string checkpoint_format;
+  std::optional<long long> checkpoint_every;
   std::optional<long long> islands;
   bool quiet = false;
 };
@@ -81,6 +82,7 @@ int run(const run_options& o) {
   if (o.generations) raw["stop"]["generations"] = *o.generations;
   if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
   if (!o.checkpoint_format.empty()) raw["checkpoint"]["format"] = o.checkpoint_format;
+  if (o.checkpoint_every) raw["checkpoint"]["every"] = *o.checkpoint_every;
   if (o.islands) {
     if (*o.islands < 1)
       throw input_error("--islands", "must be >= 1, got " + std::to_string(*o.islands));
@@ -225,7 +227,7 @@ int resume(const resume_options& o) {
   return finish_run(soccer::run_or_resume(resolved, request, start), resolved, request);
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool run_registered = [] {
   add_command({"run", "Run an evolution (the flagship experiment when no --config is given)", 10,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<run_options>();
@@ -238,6 +240,9 @@ int resume(const resume_options& o) {
                                 "override stop.max_evaluations");
                  app.add_option("--checkpoint-format", o->checkpoint_format,
                                 "json or cbor (overrides checkpoint.format)");
+                 app.add_option("--checkpoint-every", o->checkpoint_every,
+                                "write the checkpoint of every N-th generation and the last "
+                                "(overrides checkpoint.every)");
                  app.add_option("--islands", o->islands,
                                 "island model with K islands in this process (sets "
                                 "islands.count); under mpirun, one island per rank");

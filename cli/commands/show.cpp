@@ -114,7 +114,7 @@ int show(const show_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool show_registered = [] {
   add_command(
       {"show", "Show a GNP individual: graph (DOT), structure, visits, unused nodes", 50,
        [](CLI::App& app) -> action {

@@ -144,7 +144,7 @@ int run_sim(const sim_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool sim_registered = [] {
   add_command({"sim", "Run the field simulator with a controller and print episode metrics", 40,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<sim_options>();

@@ -79,7 +79,7 @@ int run_train(const train_options& o) {
   return exit_ok;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool train_registered = [] {
   add_command({"train", "Train an RL or Fuzzy-RL controller and write its model", 35,
                [](CLI::App& app) -> action {
                  auto o = std::make_shared<train_options>();

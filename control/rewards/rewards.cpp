@@ -27,7 +27,7 @@ pursuit_reward make_pursuit(const nlohmann::json& p) {
   return {num(p, "angle_scale_deg"), num(p, "progress_weight"), num(p, "reach_bonus")};
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool rewards_registered = [] {
   gnp::schema pursuit;
   pursuit_params(pursuit, 0.0, 1.0);
   reward_registry().add({"pursuit", "1 - |ball angle| / scale, a bonus on reaching the ball",

@@ -116,7 +116,7 @@ nlohmann::json default_pipeline() {
   ])");
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool real_vector_operators_registered = [] {
   crossover_registry<real_vector>().add(
       {"sbx", "Simulated binary crossover (bounded).",
        schema()

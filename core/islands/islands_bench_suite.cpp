@@ -44,7 +44,7 @@ double run_seconds(std::size_t islands, int generations, int cost_iterations) {
   return s;
 }
 
-nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
+nlohmann::json run_islands_suite(const bench_options& o, std::ostream& table) {
   const int generations = o.quick ? 3 : 20;
   const int cost = 2000;
   const int reps = o.quick ? 1 : std::max(1, std::min(o.repetitions, 3));
@@ -72,8 +72,8 @@ nlohmann::json run_suite(const bench_options& o, std::ostream& table) {
   return {{"throughput", rows}, {"cost_iterations", cost}, {"generations", generations}};
 }
 
-[[maybe_unused]] const bool registered = [] {
-  add_bench_suite({"islands", "island model throughput with 1 and 2 islands", run_suite});
+[[maybe_unused]] const bool islands_bench_suite_registered = [] {
+  add_bench_suite({"islands", "island model throughput with 1 and 2 islands", run_islands_suite});
   return true;
 }();
 

@@ -36,7 +36,7 @@ std::vector<std::size_t> random_distinct(std::size_t n, std::size_t k, rng& r) {
   return all;
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool migration_policy_registered = [] {
   emigrant_selection_registry().add(
       {"best", "The k fittest emigrate (copies; they also stay home).", schema(),
        [](const nlohmann::json&) -> migration_policy {

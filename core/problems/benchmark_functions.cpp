@@ -51,7 +51,7 @@ evaluation benchmark_function_problem::evaluate(real_vector& genome, const eval_
 
 namespace {
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool benchmark_functions_registered = [] {
   auto add = [](const char* id, const char* doc, benchmark_function f) {
     problem_registry<real_vector>().add(
         {id, doc,

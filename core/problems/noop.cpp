@@ -11,7 +11,7 @@ class noop_problem final : public problem<real_vector> {
   evaluation evaluate(real_vector&, const eval_context&) const override { return {0.0, {}}; }
 };
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool noop_registered = [] {
   problem_registry<real_vector>().add(
       {"noop", "Fitness 0 at no cost; measures the framework's overhead.", schema(),
        [](const nlohmann::json&, const real_vector_space&)

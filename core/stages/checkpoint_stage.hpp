@@ -10,8 +10,14 @@
 // document (core/checkpoint.hpp) into a buffer kept from one generation to the next. Only one
 // write is ever in flight: the next checkpoint, and the end of the run, wait for the previous
 // one, and a failed write is reported there. The bytes written do not depend on this overlap.
+//
+// With `checkpoint.every` N only generations divisible by N are written, and the last generation
+// of a run (a stop criterion or a signal) always is: `finish` writes it when its generation was
+// skipped. Which generations are written depends only on the config, so runs still compare file
+// for file.
 
 #include <chrono>
+#include <cstdint>
 #include <ctime>
 #include <future>
 
@@ -32,7 +38,31 @@ class checkpoint_stage final : public stage<G> {
 
   void run(engine_state<G>& s) override {
     if (s.settings == nullptr || s.settings->dir.empty()) return;
-    finish();
+    if (m_every == 0) m_every = static_cast<std::uint64_t>(checkpoint_policy_from(s.config).every);
+    if (s.generation % m_every != 0) {
+      m_unwritten = &s;
+      return;
+    }
+    m_unwritten = nullptr;
+    write(s);
+  }
+
+  void finish() override {
+    if (m_unwritten != nullptr) {
+      engine_state<G>& s = *m_unwritten;
+      m_unwritten = nullptr;
+      write(s);
+    }
+    wait();
+  }
+
+ private:
+  void wait() {
+    if (m_pending.valid()) m_pending.get();
+  }
+
+  void write(engine_state<G>& s) {
+    wait();
     nlohmann::json timing = nlohmann::json::object();
     for (const auto& [id, seconds] : s.stage_seconds)
       timing["stage_seconds"][id] = seconds;
@@ -71,12 +101,11 @@ class checkpoint_stage final : public stage<G> {
         });
   }
 
-  void finish() override {
-    if (m_pending.valid()) m_pending.get();
-  }
-
- private:
   std::size_t m_resume_stage;
+  std::uint64_t m_every = 0;  ///< checkpoint.every, read at the first run
+  /// The state of the newest generation when its checkpoint was skipped: the engine calls
+  /// finish right after this stage at a stop, while the state is still that generation's.
+  engine_state<G>* m_unwritten = nullptr;
   // Reused from one generation to the next (see run).
   engine_state<G> m_snapshot;
   std::string m_buffer;  ///< the encoded checkpoint

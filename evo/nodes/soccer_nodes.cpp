@@ -85,7 +85,7 @@ void add_motion(const char* id, const char* doc, motion_node::kind k, const char
        }});
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool soccer_nodes_registered = [] {
   using S = sensor_judgment::sensor;
   add_judgment("ball_angle", "angle to the ball, deg (5 branches: far right .. far left)",
                S::ball_angle, {-60.0, -15.0, 15.0, 60.0});

@@ -27,7 +27,7 @@ gnp::fitness::episode_score time_near_ball::finish() {
 
 namespace {
 // Runs when the program loads: the id is then known to configs, `gnp list` and the registry.
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool time_near_ball_registered = [] {
   gnp::fitness::fitness_function_registry().add(
       {"time_near_ball", "fraction of the steps with the ball within radius_m of the robot",
        gnp::schema().number("radius_m", 0.15, 1e-9, std::nullopt,

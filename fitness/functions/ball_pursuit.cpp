@@ -37,7 +37,7 @@ episode_score ball_pursuit::finish() {
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool ball_pursuit_registered = [] {
   const ball_pursuit_weights d;
   fitness_function_registry().add(
       {"ball_pursuit", "balls reached, time to reach and mean |angle to ball|",

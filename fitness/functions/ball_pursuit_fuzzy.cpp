@@ -3,7 +3,7 @@
 namespace gnp::fitness {
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool ball_pursuit_fuzzy_registered = [] {
   fitness_function_registry().add(
       fuzzy_rules_entry("ball_pursuit_fuzzy",
                         "fuzzy score of facing and closing in on the ball each step (configs/fuzzy/"

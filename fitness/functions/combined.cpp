@@ -186,7 +186,7 @@ combined_fuzzy fuzzy_combination(const nlohmann::json& p) {
   return c;
 }
 
-fitness_function_ptr make(const nlohmann::json& p) {
+fitness_function_ptr make_combined(const nlohmann::json& p) {
   std::vector<combined_part> parts;
   const nlohmann::json& given = p.at("parts");
   for (std::size_t k = 0; k < given.size(); ++k)
@@ -198,7 +198,7 @@ fitness_function_ptr make(const nlohmann::json& p) {
   return std::make_unique<combined>(std::move(parts));
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool combined_registered = [] {
   fitness_function_registry().add(
       {"combined",
        "weighted sum (or fuzzy combination) of named fitness functions; default: pursuit, wall "
@@ -211,7 +211,7 @@ fitness_function_ptr make(const nlohmann::json& p) {
            .string("file", "configs/fuzzy/fitness_combined.fll", {},
                    "fuzzy mode: the system combining the parts (inputs named after them)")
            .string("output", "score", {}, "fuzzy mode: the output variable giving the score"),
-       make, [](nlohmann::json p, const std::string& path) {
+       make_combined, [](nlohmann::json p, const std::string& path) {
          p = refine(std::move(p), path);
          if (p.at("mode").get<std::string>() == "fuzzy") try {
              fuzzy_combination(p);

@@ -152,14 +152,14 @@ episode_score fuzzy_rules::finish() {
 
 namespace {
 
-fitness_function_ptr make(const nlohmann::json& p) {
+fitness_function_ptr make_fuzzy_rules(const nlohmann::json& p) {
   return std::make_unique<fuzzy_rules>(fuzzy_rules_options_from_json(p));
 }
 
 // Checking the system while resolving lets `gnp config validate` catch a bad file or mapping.
-nlohmann::json check(nlohmann::json p, const std::string& path) {
+nlohmann::json check_fuzzy_rules(nlohmann::json p, const std::string& path) {
   try {
-    make(p);
+    make_fuzzy_rules(p);
   } catch (const input_error& e) {
     throw e.nested(path);
   }
@@ -170,11 +170,12 @@ nlohmann::json check(nlohmann::json p, const std::string& path) {
 
 fitness_function_registry_entry fuzzy_rules_entry(std::string id, std::string doc,
                                                   const fuzzy_rules_options& defaults) {
-  return {std::move(id), std::move(doc), fuzzy_rules_schema(defaults), make, check};
+  return {std::move(id), std::move(doc), fuzzy_rules_schema(defaults), make_fuzzy_rules,
+          check_fuzzy_rules};
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool fuzzy_rules_registered = [] {
   fitness_function_registry().add(fuzzy_rules_entry(
       "fuzzy_rules",
       "per-step score from a fuzzy rule base over chosen step features, averaged, plus a bonus "

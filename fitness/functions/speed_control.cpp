@@ -58,7 +58,7 @@ episode_score speed_control::finish() {
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool speed_control_registered = [] {
   const speed_control_params d;
   fitness_function_registry().add(
       {"speed_control",

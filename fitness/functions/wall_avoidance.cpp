@@ -38,7 +38,7 @@ episode_score wall_avoidance::finish() {
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool wall_avoidance_registered = [] {
   const wall_avoidance_params d;
   fitness_function_registry().add(
       {"wall_avoidance", "1 for keeping clear of the walls, lowered by contacts and time close",

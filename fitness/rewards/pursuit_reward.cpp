@@ -17,7 +17,7 @@ double pursuit_reward::reward(const sim::observation& before, const sim::command
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool pursuit_reward_registered = [] {
   const pursuit_reward_weights d;
   reward_registry().add(
       {"pursuit_reward", "reach bonus plus progress in angle and distance to the ball",

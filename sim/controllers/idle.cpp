@@ -2,7 +2,7 @@
 
 namespace gnp::sim {
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool idle_controller_registered = [] {
   controller_registry().add(
       {"idle", "both wheels stopped", gnp::schema(), [](const nlohmann::json&) -> controller_ptr {
          return std::make_unique<idle_controller>();

@@ -2,7 +2,7 @@
 
 namespace gnp::sim {
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool pursue_controller_registered = [] {
   controller_registry().add(
       {"pursue", "proportional steering towards the ball",
        gnp::schema()

@@ -20,7 +20,7 @@ command random_controller::act(const observation&) {
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool random_controller_registered = [] {
   controller_registry().add(
       {"random", "seeded random wheel speeds, held for a few steps",
        gnp::schema()

@@ -24,7 +24,7 @@ start_state centre_scenario::start(std::uint64_t seed, std::uint64_t episode_ind
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool centre_scenario_registered = [] {
   scenario_registry().add(
       {"centre", "ball at the centre of the field, robot at a uniform place and heading",
        gnp::schema()

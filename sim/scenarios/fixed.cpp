@@ -6,7 +6,7 @@ fixed_scenario::fixed_scenario(const world_def& world, const start_state& s)
     : m_place(world, 0.05, 0.3), m_start(s) {}
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool fixed_scenario_registered = [] {
   gnp::param_spec start;
   start.name = "start";
   start.type = gnp::param_type::object;

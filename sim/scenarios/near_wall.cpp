@@ -58,7 +58,7 @@ scenario_ptr make(const nlohmann::json& p, const world_def& w, int wall_id) {
       p.at("robot_margin_m").get<double>(), p.at("min_separation_m").get<double>());
 }
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool near_wall_scenario_registered = [] {
   scenario_registry().add(
       {"near-wall", "ball in a band along one of the four walls (wall-avoidance training)",
        band_schema(0.12),

@@ -7,7 +7,7 @@
 namespace gnp::sim {
 
 namespace {
-std::string show(double x) {
+std::string show_value(double x) {
   std::ostringstream os;
   os << x;
   return os.str();
@@ -23,12 +23,12 @@ placement::placement(const world_def& world, double margin_m, double min_separat
       m_ball_reach_m(world.ball_radius_m + margin_m) {
   const double shorter = std::min(world.field_width_m, world.field_height_m);
   if (2.0 * m_robot_reach_m >= shorter)
-    throw input_error("margin_m", "the robot and a margin of " + show(margin_m) +
-                                      " m do not fit the field, got " + show(margin_m));
+    throw input_error("margin_m", "the robot and a margin of " + show_value(margin_m) +
+                                      " m do not fit the field, got " + show_value(margin_m));
   const double longer = std::max(world.field_width_m, world.field_height_m);
   if (min_separation_m >= longer)
-    throw input_error("min_separation_m",
-                      "must be < the longer side of the field, got " + show(min_separation_m));
+    throw input_error("min_separation_m", "must be < the longer side of the field, got " +
+                                              show_value(min_separation_m));
 }
 
 robot_state placement::robot(gnp::rng& r) const {

@@ -11,7 +11,7 @@ start_state random_scenario::start(std::uint64_t seed, std::uint64_t episode_ind
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool random_scenario_registered = [] {
   scenario_registry().add(
       {"random", "robot and ball at uniform places with margins and a minimum separation",
        gnp::schema()

@@ -18,7 +18,7 @@ start_state test_set_scenario::start(std::uint64_t, std::uint64_t episode_index)
 }
 
 namespace {
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool test_set_scenario_registered = [] {
   scenario_registry().add(
       {"test-set",
        "a fixed held-out list of starts for reports (independent of the run seed); episode i "

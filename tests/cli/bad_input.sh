@@ -27,6 +27,9 @@ expect_bad_input "--threads" "$GNP" run --config "$SRC/configs/rastrigin.json" -
 expect_bad_input "generations" "$GNP" run --config "$SRC/configs/rastrigin.json" --generations abc
 expect_bad_input "stop.generations: must be >= 1, got 0" "$GNP" run --config "$SRC/configs/rastrigin.json" --generations 0 --out x
 expect_bad_input "checkpoint.format: must be one of json, cbor" "$GNP" run --config "$SRC/configs/rastrigin.json" --checkpoint-format xml --out x
+expect_bad_input "checkpoint.every: must be >= 1, got 0" "$GNP" run --config "$SRC/configs/rastrigin.json" --checkpoint-every 0 --out x
+expect_bad_input "checkpoint.every: an island run writes a checkpoint every generation, got 5" \
+  "$GNP" run --config "$SRC/configs/rastrigin.json" --checkpoint-every 5 --islands 2 --out x
 expect_bad_input "unknownfit.json: problem.id" "$GNP" config validate unknownfit.json
 [[ ! -e x ]] || fail "a refused run left a directory behind"
 # The shipped experiment configs and the documented default validate (compare.json and

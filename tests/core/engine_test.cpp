@@ -23,7 +23,7 @@ class failing_problem final : public problem<real_vector> {
   }
 };
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool engine_test_registered = [] {
   problem_registry<real_vector>().add({"test-failing", "fails on slot 7", schema(),
                                        [](const nlohmann::json&, const real_vector_space&)
                                            -> std::unique_ptr<problem<real_vector>> {
@@ -58,6 +58,19 @@ int run_in(const std::filesystem::path& dir, const nlohmann::json& raw, int thre
   return make_experiment(resolved)->run(req);
 }
 
+/// Resumes the run in `dir` from its newest checkpoint with the config `raw`, on one thread.
+int resume_in(const std::filesystem::path& dir, const nlohmann::json& raw) {
+  const auto resolved = resolve_config(raw);
+  const auto doc = read_checkpoint_document(list_checkpoints(dir / "checkpoints").back().second,
+                                            config_identity_hash(resolved));
+  write_file_atomic(dir / "config.json", dump_pretty(resolved));
+  run_request req;
+  req.settings.dir = dir;
+  req.settings.quiet = true;
+  req.threads = 1;
+  return make_experiment(resolved)->resume(doc, req);
+}
+
 std::string without_timing(const std::filesystem::path& file) {
   nlohmann::json j = read_document(file);
   j.erase("timing");
@@ -81,18 +94,69 @@ TEST(EngineParallel, ResumeEqualsUninterruptedRun) {
   ASSERT_EQ(run_in(full, config("rastrigin", 12), 2), 0);
   ASSERT_EQ(run_in(part, config("rastrigin", 5), 2), 0);
   // Continue the short run to 12 generations, as `gnp resume --generations 12` does.
-  const auto resolved = resolve_config(config("rastrigin", 12));
-  const auto doc = read_checkpoint_document(list_checkpoints(part / "checkpoints").back().second,
-                                            config_identity_hash(resolved));
-  write_file_atomic(part / "config.json", dump_pretty(resolved));
-  run_request req;
-  req.settings.dir = part;
-  req.settings.quiet = true;
-  req.threads = 1;
-  ASSERT_EQ(make_experiment(resolved)->resume(doc, req), 0);
+  ASSERT_EQ(resume_in(part, config("rastrigin", 12)), 0);
   EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(part / "stats.csv"));
   EXPECT_EQ(without_timing(full / "checkpoints" / "gen-000011.json"),
             without_timing(part / "checkpoints" / "gen-000011.json"));
+}
+
+std::vector<std::uint64_t> checkpoint_generations(const std::filesystem::path& run) {
+  std::vector<std::uint64_t> out;
+  for (const auto& [gen, path] : list_checkpoints(run / "checkpoints"))
+    out.push_back(gen);
+  return out;
+}
+
+TEST(EngineParallel, CheckpointEveryNWritesItsMultiplesAndTheLastGenerationWithTheSameBytes) {
+  const auto each = fresh_dir("each"), sparse = fresh_dir("sparse");
+  ASSERT_EQ(run_in(each, config("rastrigin", 25), 2), 0);
+  auto raw = config("rastrigin", 25);
+  raw["checkpoint"]["every"] = 10;
+  ASSERT_EQ(run_in(sparse, raw, 2), 0);
+  EXPECT_EQ(checkpoint_generations(sparse), (std::vector<std::uint64_t>{0, 10, 20, 24}));
+  // Saving less often changes nothing the run computes, nor its identity.
+  EXPECT_EQ(config_identity_hash(resolve_config(raw)),
+            config_identity_hash(resolve_config(config("rastrigin", 25))));
+  EXPECT_EQ(read_text_file(each / "stats.csv"), read_text_file(sparse / "stats.csv"));
+  for (const char* name : {"gen-000010.json", "gen-000024.json"}) {
+    nlohmann::json a = read_document(each / "checkpoints" / name);
+    nlohmann::json b = read_document(sparse / "checkpoints" / name);
+    for (auto* doc : {&a, &b}) {
+      doc->erase("timing");
+      doc->at("config").at("checkpoint").erase("every");
+    }
+    EXPECT_EQ(a, b) << name;
+  }
+}
+
+TEST(EngineParallel, CheckpointEveryNResumesFromTheNewestMultipleExactly) {
+  auto raw = config("rastrigin", 25);
+  raw["checkpoint"]["every"] = 10;
+  const auto full = fresh_dir("every_full"), cut = fresh_dir("every_cut");
+  ASSERT_EQ(run_in(full, raw, 2), 0);
+  ASSERT_EQ(run_in(cut, raw, 2), 0);
+  // A kill -9 after generation 23 leaves generation 20 as the newest checkpoint.
+  std::filesystem::remove(cut / "checkpoints" / "gen-000024.json");
+  ASSERT_EQ(list_checkpoints(cut / "checkpoints").back().first, 20U);
+  ASSERT_EQ(resume_in(cut, raw), 0);
+  EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(cut / "stats.csv"));
+  EXPECT_EQ(without_timing(full / "checkpoints" / "gen-000024.json"),
+            without_timing(cut / "checkpoints" / "gen-000024.json"));
+}
+
+TEST(Engine, CheckpointEveryIsRefusedForIslandRuns) {
+  auto raw = config("rastrigin", 5);
+  raw["checkpoint"]["every"] = 2;
+  raw["islands"] = {{"count", 2}};
+  try {
+    resolve_config(raw);
+    FAIL() << "expected an input_error";
+  } catch (const input_error& e) {
+    EXPECT_EQ(e.where(), "checkpoint.every");
+  }
+  raw["checkpoint"]["every"] = 0;
+  raw.erase("islands");
+  EXPECT_THROW(resolve_config(raw), input_error);
 }
 
 TEST(EngineParallel, FitnessFailureNamesTheIndividualAndWritesNothing) {

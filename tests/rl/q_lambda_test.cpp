@@ -9,7 +9,7 @@
 namespace gnp::rl {
 namespace {
 
-learner_params make(double lambda, trace_kind kind = trace_kind::accumulating) {
+learner_params make_q_lambda(double lambda, trace_kind kind = trace_kind::accumulating) {
   learner_params p;
   p.alpha = 0.5;
   p.gamma = 1.0;
@@ -22,7 +22,7 @@ learner_params make(double lambda, trace_kind kind = trace_kind::accumulating) {
 // 0 -(a0)-> 1 -(a1)-> 2, then A' = 0 in state 2 where action 1 is greedy: an exploratory
 // action, so after the update every trace is cut and the next error no longer reaches (0, 0).
 TEST(QLambda, WatkinsCutsTracesAfterAnExploratoryAction) {
-  q_lambda l(3, 2, make(1.0));
+  q_lambda l(3, 2, make_q_lambda(1.0));
   l.q()(1, 1) = 1.0;
   l.q()(2, 1) = 2.0;
   l.update(0, 0, 0.0, 1, 1);  // greedy A': delta = 1, Q(0,0) = 0.5, trace kept (gamma lambda = 1)
@@ -38,7 +38,7 @@ TEST(QLambda, WatkinsCutsTracesAfterAnExploratoryAction) {
   EXPECT_EQ(l.q()(1, 1), 1.5);
 
   // Sarsa(lambda) in the same situation keeps its traces and changes (0, 0) again.
-  sarsa_lambda s(3, 2, make(1.0));
+  sarsa_lambda s(3, 2, make_q_lambda(1.0));
   s.q()(1, 1) = 1.0;
   s.q()(2, 1) = 2.0;
   s.update(0, 0, 0.0, 1, 1);
@@ -47,14 +47,14 @@ TEST(QLambda, WatkinsCutsTracesAfterAnExploratoryAction) {
 }
 
 TEST(QLambda, TiedNextActionCountsAsGreedy) {
-  q_lambda l(2, 2, make(1.0));
+  q_lambda l(2, 2, make_q_lambda(1.0));
   l.update(0, 0, 1.0, 1, 1);  // Q(1, .) all 0: A' = 1 ties for the maximum
   EXPECT_EQ(l.traces().live(), 1U);
 }
 
 TEST(QLambda, ReplacingVersusAccumulatingOnRevisit) {
   for (const trace_kind kind : {trace_kind::accumulating, trace_kind::replacing}) {
-    learner_params p = make(0.5, kind);
+    learner_params p = make_q_lambda(0.5, kind);
     q_lambda l(2, 1, p);
     l.update(0, 0, 0.0, 1, 0);
     l.update(1, 0, 0.0, 0, 0);
@@ -66,8 +66,8 @@ TEST(QLambda, ReplacingVersusAccumulatingOnRevisit) {
 
 TEST(QLambda, LambdaZeroIsQLearning) {
   const cliff_walking cliff;
-  q_lambda a(cliff.states(), cliff.actions(), make(0.0));
-  q_learning b(cliff.states(), cliff.actions(), make(0.0));
+  q_lambda a(cliff.states(), cliff.actions(), make_q_lambda(0.0));
+  q_learning b(cliff.states(), cliff.actions(), make_q_lambda(0.0));
   rng ra(8), rb(8);
   for (int e = 0; e < 100; ++e) {
     (void)run_episode(cliff, a, ra, 100000);
@@ -83,7 +83,7 @@ TEST(QLambda, CliffWalkingLearnsTheOptimalPath) {
   const cliff_walking cliff;
   for (std::uint64_t run = 0; run < 5; ++run) {
     rng r = rng::stream(9, {run, tag("q-lambda")});
-    learner_params p = make(0.5, trace_kind::replacing);
+    learner_params p = make_q_lambda(0.5, trace_kind::replacing);
     p.alpha = 0.1;
     q_lambda l(cliff.states(), cliff.actions(), p);
     for (int e = 0; e < 500; ++e)

@@ -10,7 +10,7 @@
 namespace gnp::rl {
 namespace {
 
-learner_params make(double alpha, double lambda, trace_kind kind) {
+learner_params make_sarsa_lambda(double alpha, double lambda, trace_kind kind) {
   learner_params p;
   p.alpha = alpha;
   p.gamma = 1.0;
@@ -26,7 +26,7 @@ learner_params make(double alpha, double lambda, trace_kind kind) {
 //   e(1,0) = 1 * 0.5 * 0.5 = 0.25 either way, e(2,0) = 1.
 TEST(SarsaLambda, AccumulatingAndReplacingTracesByHand) {
   for (const trace_kind kind : {trace_kind::accumulating, trace_kind::replacing}) {
-    sarsa_lambda l(3, 2, make(0.5, 0.5, kind));
+    sarsa_lambda l(3, 2, make_sarsa_lambda(0.5, 0.5, kind));
     l.update(0, 0, 0.0, 1, 0);
     l.update(1, 0, 0.0, 0, 0);
     l.update(0, 0, 0.0, 2, 0);
@@ -43,8 +43,9 @@ TEST(SarsaLambda, AccumulatingAndReplacingTracesByHand) {
 
 TEST(SarsaLambda, LambdaZeroIsOneStepSarsa) {
   const cliff_walking cliff;
-  sarsa_lambda a(cliff.states(), cliff.actions(), make(0.5, 0.0, trace_kind::accumulating));
-  sarsa b(cliff.states(), cliff.actions(), make(0.5, 0.0, trace_kind::accumulating));
+  sarsa_lambda a(cliff.states(), cliff.actions(),
+                 make_sarsa_lambda(0.5, 0.0, trace_kind::accumulating));
+  sarsa b(cliff.states(), cliff.actions(), make_sarsa_lambda(0.5, 0.0, trace_kind::accumulating));
   rng ra(3), rb(3);
   for (int e = 0; e < 100; ++e) {
     (void)run_episode(cliff, a, ra, 100000);
@@ -54,7 +55,7 @@ TEST(SarsaLambda, LambdaZeroIsOneStepSarsa) {
 }
 
 TEST(SarsaLambda, EndEpisodeClearsTraces) {
-  sarsa_lambda l(2, 2, make(0.5, 0.9, trace_kind::accumulating));
+  sarsa_lambda l(2, 2, make_sarsa_lambda(0.5, 0.9, trace_kind::accumulating));
   l.update(0, 0, 0.0, 1, 1);
   EXPECT_EQ(l.traces().live(), 1U);
   l.end_episode();
@@ -71,8 +72,8 @@ TEST(SarsaLambda, TracesSpeedUpEarlyLearning) {
     for (std::uint64_t run = 0; run < 10; ++run) {
       rng r1 = rng::stream(12, {run, tag("lambda")});
       rng r2 = rng::stream(12, {run, tag("one-step")});
-      sarsa_lambda a(world.states(), world.actions(), make(0.5, 0.5, kind));
-      sarsa b(world.states(), world.actions(), make(0.5, 0.0, kind));
+      sarsa_lambda a(world.states(), world.actions(), make_sarsa_lambda(0.5, 0.5, kind));
+      sarsa b(world.states(), world.actions(), make_sarsa_lambda(0.5, 0.0, kind));
       for (std::size_t steps = 0; steps < 2000; ++with)
         steps += run_episode(world, a, r1, 2000 - steps).steps;
       for (std::size_t steps = 0; steps < 2000; ++without)
@@ -83,9 +84,9 @@ TEST(SarsaLambda, TracesSpeedUpEarlyLearning) {
 }
 
 TEST(SarsaLambda, LoadRebuildsTraces) {
-  sarsa_lambda a(2, 2, make(0.5, 0.9, trace_kind::replacing));
+  sarsa_lambda a(2, 2, make_sarsa_lambda(0.5, 0.9, trace_kind::replacing));
   a.update(0, 0, 1.0, 1, 1);
-  sarsa_lambda b(2, 2, make(0.1, 0.0, trace_kind::accumulating));
+  sarsa_lambda b(2, 2, make_sarsa_lambda(0.1, 0.0, trace_kind::accumulating));
   b.load(a.save());
   EXPECT_EQ(b.q(), a.q());
   EXPECT_EQ(b.traces().kind(), trace_kind::replacing);

@@ -10,7 +10,7 @@
 namespace gnp::sim {
 namespace {
 
-observation sample(std::uint64_t step) {
+observation trace_sample(std::uint64_t step) {
   observation o;
   o.step = step;
   o.time_s = static_cast<double>(step) / 60.0;
@@ -24,9 +24,9 @@ observation sample(std::uint64_t step) {
 TEST(Trace, CsvHasAHeaderAndOneRowPerRecord) {
   std::ostringstream out;
   trace_writer t(out, trace_format::csv);
-  t.start(3, sample(0));
-  t.record(3, command::steer(0.4, 2.0), wheel_speeds{0.39, 0.41}, sample(1));
-  t.record(3, command::wheels(0.1, 0.2), wheel_speeds{0.1, 0.2}, sample(2));
+  t.start(3, trace_sample(0));
+  t.record(3, command::steer(0.4, 2.0), wheel_speeds{0.39, 0.41}, trace_sample(1));
+  t.record(3, command::wheels(0.1, 0.2), wheel_speeds{0.1, 0.2}, trace_sample(2));
   t.finish();
   std::istringstream in(out.str());
   std::vector<std::string> lines;
@@ -46,9 +46,9 @@ TEST(Trace, JsonIsOneDocument) {
   std::ostringstream out;
   {
     trace_writer t(out, trace_format::json);
-    t.start(0, sample(0));
-    t.record(0, command::steer(0.4, 2.0), wheel_speeds{0.39, 0.41}, sample(1));
-    t.record(0, command::wheels(0.1, 0.2), wheel_speeds{0.1, 0.2}, sample(2));
+    t.start(0, trace_sample(0));
+    t.record(0, command::steer(0.4, 2.0), wheel_speeds{0.39, 0.41}, trace_sample(1));
+    t.record(0, command::wheels(0.1, 0.2), wheel_speeds{0.1, 0.2}, trace_sample(2));
   }
   const nlohmann::json j = nlohmann::json::parse(out.str());
   EXPECT_EQ(j.at("format"), "gnp-sim-trace");

@@ -9,8 +9,8 @@
 namespace gnp {
 namespace {
 
-std::string error_of(const nlohmann::json& given, std::size_t population = 20,
-                     long long keep_last = 3) {
+std::string islands_error_of(const nlohmann::json& given, std::size_t population = 20,
+                             long long keep_last = 3) {
   try {
     resolve_islands(given, population, keep_last);
   } catch (const input_error& e) {
@@ -36,19 +36,22 @@ TEST(IslandConfig, DefaultsAreFilledAndPoliciesResolved) {
 }
 
 TEST(IslandConfig, BadValuesNameTheField) {
-  EXPECT_EQ(error_of({{"count", 0}}), "islands.count: must be >= 1, got 0");
-  EXPECT_NE(error_of({{"topology", "star"}}).find("islands.topology"), std::string::npos);
-  EXPECT_NE(error_of({{"selection", "fittest"}}).find("islands.selection.id"), std::string::npos);
-  EXPECT_NE(error_of({{"replacemnt", "worst"}}).find("islands.replacemnt"), std::string::npos);
-  EXPECT_NE(error_of({{"migration_interval", 0}}).find("islands.migration_interval"),
+  EXPECT_EQ(islands_error_of({{"count", 0}}), "islands.count: must be >= 1, got 0");
+  EXPECT_NE(islands_error_of({{"topology", "star"}}).find("islands.topology"), std::string::npos);
+  EXPECT_NE(islands_error_of({{"selection", "fittest"}}).find("islands.selection.id"),
+            std::string::npos);
+  EXPECT_NE(islands_error_of({{"replacemnt", "worst"}}).find("islands.replacemnt"),
+            std::string::npos);
+  EXPECT_NE(islands_error_of({{"migration_interval", 0}}).find("islands.migration_interval"),
             std::string::npos);
   // 3 sources of 7 migrants fill 21 of 20 slots.
-  EXPECT_NE(error_of({{"count", 4}, {"migrants", 7}, {"topology", "fully_connected"}})
+  EXPECT_NE(islands_error_of({{"count", 4}, {"migrants", 7}, {"topology", "fully_connected"}})
                 .find("islands.migrants"),
             std::string::npos);
-  EXPECT_EQ(error_of({{"count", 4}, {"migrants", 6}, {"topology", "fully_connected"}}), "no error");
-  EXPECT_NE(error_of({}, 20, 2).find("checkpoint.keep_last"), std::string::npos);
-  EXPECT_NE(error_of(7).find("islands: must be an object"), std::string::npos);
+  EXPECT_EQ(islands_error_of({{"count", 4}, {"migrants", 6}, {"topology", "fully_connected"}}),
+            "no error");
+  EXPECT_NE(islands_error_of({}, 20, 2).find("checkpoint.keep_last"), std::string::npos);
+  EXPECT_NE(islands_error_of(7).find("islands: must be an object"), std::string::npos);
 }
 
 TEST(IslandConfig, SeedsDifferPerIsland) {

@@ -27,7 +27,7 @@ nlohmann::json config(int generations, nlohmann::json islands) {
           {"islands", std::move(islands)}};
 }
 
-std::filesystem::path fresh_dir(const std::string& name) {
+std::filesystem::path fresh_islands_dir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("gnp_islands_" + name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
@@ -42,13 +42,13 @@ run_request request_for(const std::filesystem::path& dir, int threads) {
   return req;
 }
 
-int run_in(const std::filesystem::path& dir, const nlohmann::json& raw, int threads) {
+int run_islands_in(const std::filesystem::path& dir, const nlohmann::json& raw, int threads) {
   const auto resolved = resolve_config(raw);
   write_file_atomic(dir / "config.json", dump_pretty(resolved));
   return run_islands_in_process(resolved, request_for(dir, threads));
 }
 
-std::string without_timing(const std::filesystem::path& file) {
+std::string islands_without_timing(const std::filesystem::path& file) {
   nlohmann::json j = read_document(file);
   j.erase("timing");
   return j.dump();
@@ -68,13 +68,16 @@ void expect_same_run(const std::filesystem::path& a, const std::filesystem::path
     const auto ca = list_checkpoints(da / "checkpoints"), cb = list_checkpoints(db / "checkpoints");
     ASSERT_EQ(ca.size(), cb.size());
     for (std::size_t k = final_only ? ca.size() - 1 : 0; k < ca.size(); ++k)
-      EXPECT_EQ(without_timing(ca[k].second), without_timing(cb[k].second)) << ca[k].second;
+      EXPECT_EQ(islands_without_timing(ca[k].second), islands_without_timing(cb[k].second))
+          << ca[k].second;
   }
 }
 
 TEST(IslandsParallel, LayoutManifestsAndMigrationRecords) {
-  const auto d = fresh_dir("layout");
-  ASSERT_EQ(run_in(d, config(7, {{"count", 3}, {"migration_interval", 3}, {"migrants", 2}}), 1), 0);
+  const auto d = fresh_islands_dir("layout");
+  ASSERT_EQ(
+      run_islands_in(d, config(7, {{"count", 3}, {"migration_interval", 3}, {"migrants", 2}}), 1),
+      0);
   // A manifest per generation, naming every island's checkpoint of it.
   const auto manifests = list_manifests(d);
   ASSERT_EQ(manifests.size(), 7U);
@@ -120,10 +123,10 @@ TEST(IslandsParallel, LayoutManifestsAndMigrationRecords) {
 }
 
 TEST(IslandsParallel, ThreadCountDoesNotChangeAnyByte) {
-  const auto a = fresh_dir("t1"), b = fresh_dir("t2");
+  const auto a = fresh_islands_dir("t1"), b = fresh_islands_dir("t2");
   const auto raw = config(8, {{"count", 2}, {"migration_interval", 2}, {"topology", "random"}});
-  ASSERT_EQ(run_in(a, raw, 1), 0);
-  ASSERT_EQ(run_in(b, raw, 2), 0);
+  ASSERT_EQ(run_islands_in(a, raw, 1), 0);
+  ASSERT_EQ(run_islands_in(b, raw, 2), 0);
   expect_same_run(a, b, 2);
 }
 
@@ -132,9 +135,9 @@ TEST(IslandsParallel, ResumeEqualsUninterruptedRun) {
                                   {"migration_interval", 2},
                                   {"topology", "fully_connected"},
                                   {"replacement", "random"}};
-  const auto full = fresh_dir("full"), part = fresh_dir("part");
-  ASSERT_EQ(run_in(full, config(9, islands), 2), 0);
-  ASSERT_EQ(run_in(part, config(4, islands), 1), 0);
+  const auto full = fresh_islands_dir("full"), part = fresh_islands_dir("part");
+  ASSERT_EQ(run_islands_in(full, config(9, islands), 2), 0);
+  ASSERT_EQ(run_islands_in(part, config(4, islands), 1), 0);
   // Continue to 9 generations, as `gnp resume --generations 9` does.
   const auto resolved = resolve_config(config(9, islands));
   write_file_atomic(part / "config.json", dump_pretty(resolved));
@@ -147,8 +150,8 @@ TEST(IslandsParallel, ResumeEqualsUninterruptedRun) {
 TEST(IslandsParallel, BudgetCountsEveryIsland) {
   auto raw = config(1000, {{"count", 2}});
   raw["stop"]["max_evaluations"] = 200;
-  const auto d = fresh_dir("budget");
-  ASSERT_EQ(run_in(d, raw, 1), 0);
+  const auto d = fresh_islands_dir("budget");
+  ASSERT_EQ(run_islands_in(d, raw, 1), 0);
   const auto last = read_document(list_manifests(d).back().second);
   // 16 + 14 per generation and island (2 elites): 200 are reached after generation 6.
   EXPECT_EQ(last.at("generation"), 6);
@@ -168,7 +171,7 @@ class island_failing_problem final : public problem<real_vector> {
   }
 };
 
-[[maybe_unused]] const bool registered = [] {
+[[maybe_unused]] const bool island_runner_test_registered = [] {
   problem_registry<real_vector>().add({"test-island-failing", "fails on island 1", schema(),
                                        [](const nlohmann::json&, const real_vector_space&)
                                            -> std::unique_ptr<problem<real_vector>> {
@@ -180,10 +183,10 @@ class island_failing_problem final : public problem<real_vector> {
 TEST(IslandsParallel, AFailingIslandEndsAllWithItsError) {
   auto raw = config(6, {{"count", 3}, {"timeout_seconds", 60}});
   raw["problem"] = "test-island-failing";
-  const auto d = fresh_dir("failing");
+  const auto d = fresh_islands_dir("failing");
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    run_in(d, raw, 1);
+    run_islands_in(d, raw, 1);
     FAIL() << "expected a failure";
   } catch (const island_failure&) {
     FAIL() << "the echo of the failure was reported instead of the failure";

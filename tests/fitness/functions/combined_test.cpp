@@ -15,9 +15,9 @@
 namespace gnp::fitness {
 namespace {
 
-class forwarder final : public sim::step_observer {
+class combined_forwarder final : public sim::step_observer {
  public:
-  explicit forwarder(std::vector<fitness_function*> fs) : m_fs(std::move(fs)) {}
+  explicit combined_forwarder(std::vector<fitness_function*> fs) : m_fs(std::move(fs)) {}
   void on_step(const sim::observation& before, const sim::command& cmd,
                const sim::observation& after) override {
     for (fitness_function* f : m_fs)
@@ -36,7 +36,7 @@ std::vector<std::vector<episode_score>> simulate(const std::vector<fitness_funct
   sim::episode_options options;
   options.steps = 600;
   sim::episode_runner runner(world, options);
-  forwarder fwd(fs);
+  combined_forwarder fwd(fs);
   sim::episode_hooks hooks;
   hooks.observer = &fwd;
   const auto sc = sim::scenario_registry().create(scenario, "scenario", world);
@@ -59,13 +59,13 @@ double mean_score(const std::vector<episode_score>& s) {
   return sum / static_cast<double>(s.size());
 }
 
-fitness_function_ptr make(const nlohmann::json& params) {
+fitness_function_ptr make_combined(const nlohmann::json& params) {
   return fitness_function_registry().create({{"id", "combined"}, {"params", params}}, "f");
 }
 
-std::string error_of(const nlohmann::json& params) {
+std::string combined_error_of(const nlohmann::json& params) {
   try {
-    make(params);
+    make_combined(params);
   } catch (const input_error& e) {
     return e.what();
   }
@@ -96,11 +96,12 @@ TEST(Combined, DefaultsArePursuitWallsAndSpeed) {
 }
 
 TEST(Combined, WeightedScoreIsTheWeightedSumOfThePartScores) {
-  auto c = make({{"parts",
-                  {{{"fitness", "ball_pursuit_fuzzy"}, {"weight", 2.0}},
-                   {{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", 0.1}}}}},
-                    {"weight", -1.5},
-                    {"name", "walls"}}}}});
+  auto c =
+      make_combined({{"parts",
+                      {{{"fitness", "ball_pursuit_fuzzy"}, {"weight", 2.0}},
+                       {{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", 0.1}}}}},
+                        {"weight", -1.5},
+                        {"name", "walls"}}}}});
   auto p = fitness_function_registry().create("ball_pursuit_fuzzy", "f");
   auto w = fitness_function_registry().create(
       {{"id", "wall_avoidance"}, {"params", {{"close_m", 0.1}}}}, "f");
@@ -134,7 +135,7 @@ TEST(Combined, DefaultsPreferReachingBallsAndPunishStandingStill) {
 TEST(Combined, FuzzyModeFeedsTheWeightedPartScoresToTheSystem) {
   // configs/fuzzy/fitness_combined.fll: the walls score gates pursuit + speed between full and
   // half credit.
-  auto fz = make({{"mode", "fuzzy"}});
+  auto fz = make_combined({{"mode", "fuzzy"}});
   auto wt = fitness_function_registry().create("combined", "f");
   EXPECT_EQ(fz->objective_names(), wt->objective_names());
   for (const char* ctrl : {"pursue", "random"}) {
@@ -160,7 +161,7 @@ TEST(Combined, CombinationsNest) {
   const auto inner = nlohmann::json{
       {"id", "combined"},
       {"params", {{"parts", {{{"fitness", "wall_avoidance"}}, {{"fitness", "speed_control"}}}}}}};
-  auto c = make({{"parts", {{{"fitness", inner}, {"name", "safe"}, {"weight", 3.0}}}}});
+  auto c = make_combined({{"parts", {{{"fitness", inner}, {"name", "safe"}, {"weight", 3.0}}}}});
   auto i = fitness_function_registry().create(inner, "f");
   const auto r = simulate({c.get(), i.get()}, "random", "near-wall", 2);
   EXPECT_DOUBLE_EQ(r[0][1].score, 3.0 * r[1][1].score);
@@ -173,34 +174,39 @@ TEST(Combined, BadPartsAreRefusedNamingTheField) {
     return error.find(what) != std::string::npos;
   };
   const nlohmann::json ok = {{"fitness", "speed_control"}};
-  EXPECT_TRUE(has(error_of({{"parts", {ok, {{"fitness", "speed_control"}, {"wieght", 1}}}}}),
-                  "f.params.parts[1].wieght"));
   EXPECT_TRUE(
-      has(error_of({{"parts", {{{"fitness", "sped_control"}}}}}), "f.params.parts[0].fitness.id"));
-  EXPECT_TRUE(has(
-      error_of({{"parts",
-                 {{{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", -1.0}}}}}}}}}),
-      "f.params.parts[0].fitness.params.close_m"));
-  EXPECT_TRUE(has(error_of({{"parts", {{{"weight", 1.0}}}}}), "f.params.parts[0].fitness"));
-  EXPECT_TRUE(has(error_of({{"parts", {ok, ok}}}), "f.params.parts[1].name: duplicate"));
-  EXPECT_TRUE(has(error_of({{"parts", {{{"fitness", "speed_control"}, {"name", "a.b"}}}}}),
+      has(combined_error_of({{"parts", {ok, {{"fitness", "speed_control"}, {"wieght", 1}}}}}),
+          "f.params.parts[1].wieght"));
+  EXPECT_TRUE(has(combined_error_of({{"parts", {{{"fitness", "sped_control"}}}}}),
+                  "f.params.parts[0].fitness.id"));
+  EXPECT_TRUE(
+      has(combined_error_of(
+              {{"parts",
+                {{{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", -1.0}}}}}}}}}),
+          "f.params.parts[0].fitness.params.close_m"));
+  EXPECT_TRUE(
+      has(combined_error_of({{"parts", {{{"weight", 1.0}}}}}), "f.params.parts[0].fitness"));
+  EXPECT_TRUE(has(combined_error_of({{"parts", {ok, ok}}}), "f.params.parts[1].name: duplicate"));
+  EXPECT_TRUE(has(combined_error_of({{"parts", {{{"fitness", "speed_control"}, {"name", "a.b"}}}}}),
                   "f.params.parts[0].name"));
-  EXPECT_TRUE(has(error_of({{"parts", nlohmann::json::array()}}), "f.params.parts: must be"));
-  EXPECT_TRUE(has(error_of({{"parts", "speed_control"}}), "f.params.parts: must be"));
-  EXPECT_TRUE(has(error_of({{"mode", "sum"}}), "f.params.mode"));
+  EXPECT_TRUE(
+      has(combined_error_of({{"parts", nlohmann::json::array()}}), "f.params.parts: must be"));
+  EXPECT_TRUE(has(combined_error_of({{"parts", "speed_control"}}), "f.params.parts: must be"));
+  EXPECT_TRUE(has(combined_error_of({{"mode", "sum"}}), "f.params.mode"));
   // Fuzzy mode: parts and the system's inputs must match by name.
   const nlohmann::json three = {{{"fitness", "ball_pursuit_fuzzy"}, {"name", "pursuit"}},
                                 {{"fitness", "wall_avoidance"}, {"name", "walls"}},
                                 {{"fitness", "speed_control"}, {"name", "velocity"}}};
-  EXPECT_TRUE(has(error_of({{"mode", "fuzzy"}, {"parts", three}}),
+  EXPECT_TRUE(has(combined_error_of({{"mode", "fuzzy"}, {"parts", three}}),
                   "f.params.parts[2].name: no input variable 'velocity'"));
   const nlohmann::json two = {three[0], three[1]};
+  EXPECT_TRUE(has(combined_error_of({{"mode", "fuzzy"}, {"parts", two}}),
+                  "f.params.parts: input variable 'speed'"));
+  EXPECT_TRUE(has(combined_error_of({{"mode", "fuzzy"}, {"output", "total"}}), "f.params.output"));
   EXPECT_TRUE(
-      has(error_of({{"mode", "fuzzy"}, {"parts", two}}), "f.params.parts: input variable 'speed'"));
-  EXPECT_TRUE(has(error_of({{"mode", "fuzzy"}, {"output", "total"}}), "f.params.output"));
-  EXPECT_TRUE(has(error_of({{"mode", "fuzzy"}, {"file", "no/such.fll"}}), "f.params.file"));
+      has(combined_error_of({{"mode", "fuzzy"}, {"file", "no/such.fll"}}), "f.params.file"));
   // Weighted mode does not read the file.
-  EXPECT_EQ(error_of({{"file", "no/such.fll"}}), "no error");
+  EXPECT_EQ(combined_error_of({{"file", "no/such.fll"}}), "no error");
 }
 
 }  // namespace

@@ -11,16 +11,16 @@
 namespace gnp::fitness {
 namespace {
 
-struct step {
+struct wall_step {
   double clearance_m;
   bool contact;
 };
 
-episode_score run(fitness_function& f, const std::vector<step>& steps) {
+episode_score run_wall(fitness_function& f, const std::vector<wall_step>& steps) {
   f.begin();
   sim::observation before;
   before.wall_clearance_m = 0.5;
-  for (const step& s : steps) {
+  for (const wall_step& s : steps) {
     sim::observation after = before;
     after.step += 1;
     after.wall_clearance_m = s.clearance_m;
@@ -31,17 +31,17 @@ episode_score run(fitness_function& f, const std::vector<step>& steps) {
   return f.finish();
 }
 
-fitness_function_ptr make(const nlohmann::json& params = nlohmann::json::object()) {
+fitness_function_ptr make_wall(const nlohmann::json& params = nlohmann::json::object()) {
   return fitness_function_registry().create({{"id", "wall_avoidance"}, {"params", params}}, "f");
 }
 
 TEST(WallAvoidance, ClearEpisodeScoresOneAndContactsLowerIt) {
-  auto f = make();
-  const std::vector<step> clear(10, {0.3, false});
-  EXPECT_DOUBLE_EQ(run(*f, clear).score, 1.0);
-  std::vector<step> touched = clear;
+  auto f = make_wall();
+  const std::vector<wall_step> clear(10, {0.3, false});
+  EXPECT_DOUBLE_EQ(run_wall(*f, clear).score, 1.0);
+  std::vector<wall_step> touched = clear;
   touched[4] = {0.0, true};
-  const episode_score t = run(*f, touched);
+  const episode_score t = run_wall(*f, touched);
   // f_close = f_contact = 1/10, one onset.
   EXPECT_DOUBLE_EQ(t.score, (1.0 - (0.1 + 0.1) / 2.0) / (1.0 + 0.2));
   EXPECT_DOUBLE_EQ(t.objectives[0], 1.0);
@@ -51,34 +51,34 @@ TEST(WallAvoidance, ClearEpisodeScoresOneAndContactsLowerIt) {
 }
 
 TEST(WallAvoidance, OnsetsCountSeparateContactsAndClosenessCosts) {
-  auto f = make();
-  std::vector<step> one_long(10, {0.3, false}), two_short(10, {0.3, false});
+  auto f = make_wall();
+  std::vector<wall_step> one_long(10, {0.3, false}), two_short(10, {0.3, false});
   one_long[2] = one_long[3] = {0.0, true};
   two_short[2] = two_short[6] = {0.0, true};
-  const episode_score a = run(*f, one_long), b = run(*f, two_short);
+  const episode_score a = run_wall(*f, one_long), b = run_wall(*f, two_short);
   EXPECT_DOUBLE_EQ(a.objectives[0], 1.0);
   EXPECT_DOUBLE_EQ(b.objectives[0], 2.0);
   EXPECT_LT(b.score, a.score);
   // Close to a wall without touching it: the clearance limit is strict.
-  std::vector<step> close(10, {0.3, false});
+  std::vector<wall_step> close(10, {0.3, false});
   close[0] = {0.049, false};
   close[1] = {0.05, false};
-  const episode_score c = run(*f, close);
+  const episode_score c = run_wall(*f, close);
   EXPECT_DOUBLE_EQ(c.objectives[2], 0.1);
   EXPECT_DOUBLE_EQ(c.score, 1.0 - 0.1 / 2.0);
   // A larger close_m counts both steps; a zero close weight ignores closeness.
-  EXPECT_DOUBLE_EQ(run(*make({{"close_m", 0.06}}), close).objectives[2], 0.2);
-  EXPECT_DOUBLE_EQ(run(*make({{"close_weight", 0.0}}), close).score, 1.0);
+  EXPECT_DOUBLE_EQ(run_wall(*make_wall({{"close_m", 0.06}}), close).objectives[2], 0.2);
+  EXPECT_DOUBLE_EQ(run_wall(*make_wall({{"close_weight", 0.0}}), close).score, 1.0);
 }
 
 TEST(WallAvoidance, ScoreStaysInTheUnitInterval) {
-  auto f = make({{"contact_penalty", 5.0}});
-  const episode_score worst = run(*f, std::vector<step>(20, {0.0, true}));
+  auto f = make_wall({{"contact_penalty", 5.0}});
+  const episode_score worst = run_wall(*f, std::vector<wall_step>(20, {0.0, true}));
   EXPECT_DOUBLE_EQ(worst.score, 0.0);
   f->begin();
   EXPECT_DOUBLE_EQ(f->finish().score, 1.0);
-  EXPECT_THROW(make({{"close_m", 0.0}}), input_error);
-  EXPECT_THROW(make({{"contact_penalty", -1.0}}), input_error);
+  EXPECT_THROW(make_wall({{"close_m", 0.0}}), input_error);
+  EXPECT_THROW(make_wall({{"contact_penalty", -1.0}}), input_error);
 }
 
 }  // namespace
