@@ -44,14 +44,16 @@ run_request make_request(const std::filesystem::path& dir, int threads, bool qui
 }
 
 // Under mpirun every rank runs one island. Bad input is reported by rank 0 alone (every rank
-// finds the same problem); any other failure ends the whole job with MPI_Abort.
+// finds the same problem); any other failure ends the whole job with MPI_Abort. Rank 0 prints
+// before MPI_Finalize, which every rank waits in: once a rank has exited with status 2, mpirun
+// ends the others at any moment, and a message printed after Finalize could be lost.
 template <class F>
 int on_every_rank(const mpi_session& session, F&& body) {
   try {
     return body();
-  } catch (const input_error&) {
-    if (session.rank() != 0) return exit_bad_input;
-    throw;
+  } catch (const input_error& e) {
+    if (session.rank() == 0) std::cerr << "gnp: error: " << e.what() << std::endl;
+    return exit_bad_input;
   } catch (const std::exception& e) {
     std::cerr << "gnp: failed: island " << session.rank() << ": " << e.what() << "\n";
     mpi_session::abort(exit_failure);
