@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 
 namespace gnp {
 
@@ -67,6 +68,32 @@ void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t g
   }
 }
 
+void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::uint64_t generation,
+                   const std::string& last_row) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  const std::string needed = "the checkpoint of generation " + std::to_string(generation) +
+                             " needs its first " + std::to_string(bytes) + " bytes";
+  if (ec || size < bytes)
+    throw input_error(file.string(), (ec ? std::string("is missing")
+                                         : "holds " + std::to_string(size) + " bytes") +
+                                         "; " + needed + " (the run directory was changed)");
+  std::string tail(std::min<std::uint64_t>(last_row.size(), bytes), '\0');
+  {
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(bytes - tail.size()));
+    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+    if (!in || tail != last_row)
+      throw input_error(file.string(), "its row of generation " + std::to_string(generation) +
+                                           " is not the checkpoint's (the run directory was "
+                                           "changed)");
+  }
+  if (size > bytes) {
+    std::filesystem::resize_file(file, bytes);
+    sync_file(file);
+  }
+}
+
 nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
                                         const std::string& expected_config_hash) {
   nlohmann::json doc;
@@ -83,9 +110,11 @@ nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
         std::string("expected \"") + checkpoint_format_name + "\", got " +
             (doc.contains("format") ? doc.at("format").dump() : std::string("nothing")));
   if (!doc.contains("version") || !doc.at("version").is_number_integer() ||
-      doc.at("version").get<int>() != checkpoint_format_version)
+      doc.at("version").get<int>() < checkpoint_oldest_readable_version ||
+      doc.at("version").get<int>() > checkpoint_format_version)
     throw input_error(where + ": version",
-                      "this gnp reads checkpoint format version " +
+                      "this gnp reads checkpoint format versions " +
+                          std::to_string(checkpoint_oldest_readable_version) + " to " +
                           std::to_string(checkpoint_format_version) + ", got " +
                           (doc.contains("version") ? doc.at("version").dump() : "nothing"));
   if (!doc.contains("config_sha256") || !doc.at("config_sha256").is_string())

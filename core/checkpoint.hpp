@@ -3,7 +3,10 @@
 //
 // A checkpoint holds the format name and version, the full resolved config and the SHA-256 of
 // its identity, the generation, the evaluation count, the seed, the population, the best so far,
-// the statistics history, the problem's state (trained node tables) and a `timing` object.
+// the newest statistics row and the length of stats.csv, the problem's state (trained node
+// tables) and a `timing` object. The history itself is stats.csv, which only grows by appending
+// and is flushed to the disk before each checkpoint that refers to it, so a checkpoint's size
+// does not grow with the run.
 // Everything but `timing` is a deterministic function of the config and the seed.
 //
 // Files are written atomically; after each write the last `keep_last` and every `keep_every`-th
@@ -76,6 +79,12 @@ void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t g
 nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
                                         const std::string& expected_config_hash);
 
+/// Cuts a run's stats.csv back to the `bytes` that the checkpoint of `generation` recorded (the
+/// rows of later generations go) and checks that it ends with `last_row`. Throws input_error
+/// naming the file when it is shorter or ends otherwise: the run directory was changed.
+void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::uint64_t generation,
+                   const std::string& last_row);
+
 /// The checkpoint document of an engine state; `resume_stage` is the pipeline index to continue at.
 template <Genome G>
 nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stage,
@@ -85,9 +94,6 @@ nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stag
   pop.get_ref<nlohmann::json::array_t&>().reserve(s.pop.size());
   for (const auto& ind : s.pop)
     pop.push_back(ind);
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& h : s.history)
-    history.push_back(h);
   nlohmann::json doc = nlohmann::json::object();
   doc["format"] = checkpoint_format_name;
   doc["version"] = checkpoint_format_version;
@@ -100,7 +106,8 @@ nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stag
   doc["resume_stage"] = resume_stage;
   doc["population"] = std::move(pop);
   doc["best"] = s.best ? nlohmann::json(*s.best) : nlohmann::json();
-  doc["history"] = std::move(history);
+  doc["last_stats"] = s.last_stats ? nlohmann::json(*s.last_stats) : nlohmann::json();
+  doc["stats_csv_bytes"] = s.stats_csv_bytes;
   doc["problem_state"] = s.problem_state;
   doc["timing"] = timing;
   return doc;
@@ -158,11 +165,11 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.string(checkpoint_format_name);
   w.key("generation");
   w.number(s.generation);
-  w.key("history");
-  w.begin_array();
-  for (const auto& h : s.history)
-    write_value(w, h);
-  w.end_array();
+  w.key("last_stats");
+  if (s.last_stats)
+    write_value(w, *s.last_stats);
+  else
+    w.null();
   w.key("next_id");
   w.number(s.next_id);
   w.key("population");
@@ -176,6 +183,8 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.number(resume_stage);
   w.key("seed");
   w.number(s.seed);
+  w.key("stats_csv_bytes");
+  w.number(s.stats_csv_bytes);
   w.key("timing");
   w.document(timing);
   w.key("version");
@@ -200,10 +209,13 @@ void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t r
   out += '\n';
 }
 
-/// Restores the evolving part of an engine state; returns the resume stage index.
+/// Restores the evolving part of an engine state; returns the resume stage index. A version 1
+/// checkpoint holds the whole statistics history instead of the length of stats.csv: the file
+/// it implies goes to `version1_stats_csv` (unless null), which is left empty for version 2.
 /// Throws corrupt_checkpoint when a field is missing or malformed.
 template <Genome G>
-std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s) {
+std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
+                               std::string* version1_stats_csv = nullptr) {
   const char* field = "generation";
   try {
     s.generation = doc.at("generation").get<std::uint64_t>();
@@ -230,8 +242,23 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s) {
     field = "best";
     s.best.reset();
     if (!doc.at("best").is_null()) s.best = doc.at("best").get<individual<G>>();
-    field = "history";
-    s.history = doc.at("history").get<std::vector<generation_stats>>();
+    s.last_stats.reset();
+    if (doc.contains("history")) {
+      field = "history";
+      const auto history = doc.at("history").get<std::vector<generation_stats>>();
+      std::string csv = stats_csv_header();
+      for (const auto& h : history)
+        csv += stats_csv_row(h);
+      if (!history.empty()) s.last_stats = history.back();
+      s.stats_csv_bytes = csv.size();
+      if (version1_stats_csv) *version1_stats_csv = std::move(csv);
+    } else {
+      field = "last_stats";
+      if (!doc.at("last_stats").is_null())
+        s.last_stats = doc.at("last_stats").get<generation_stats>();
+      field = "stats_csv_bytes";
+      s.stats_csv_bytes = doc.at("stats_csv_bytes").get<std::uint64_t>();
+    }
     field = "problem_state";
     s.problem_state = doc.at("problem_state");
     field = "resume_stage";

@@ -85,6 +85,7 @@ class engine {
       ind.id = m_state.next_id++;
       m_state.pop.push_back(std::move(ind));
     }
+    m_state.stats_csv_bytes = stats_csv_header().size();
     if (!settings.dir.empty()) {
       write_file_atomic(settings.dir / "stats.csv", stats_csv_header());
       write_file_atomic(settings.dir / "timing.csv", timing_header());
@@ -96,15 +97,17 @@ class engine {
   stop_reason resume(const nlohmann::json& doc, const run_settings& settings,
                      parallel_executor& executor) {
     begin(settings, executor);
-    const std::size_t start = restore_checkpoint(doc, m_state);
+    std::string version1_stats_csv;
+    const std::size_t start = restore_checkpoint(doc, m_state, &version1_stats_csv);
     m_parts.prob->restore(m_state.problem_state);
     if (!settings.dir.empty()) {
-      // The history in the checkpoint is the truth: rows of generations after it (from a run
-      // that went further before its newer checkpoints were lost) are dropped.
-      std::string csv = stats_csv_header();
-      for (const auto& h : m_state.history)
-        csv += stats_csv_row(h);
-      write_file_atomic(settings.dir / "stats.csv", csv);
+      // The checkpoint is the truth: rows of generations after it (from a run that went further
+      // before its newer checkpoints were lost) are dropped.
+      if (!version1_stats_csv.empty())
+        write_file_atomic(settings.dir / "stats.csv", version1_stats_csv);
+      else
+        cut_stats_csv(settings.dir / "stats.csv", m_state.stats_csv_bytes, m_state.generation,
+                      m_state.last_stats ? stats_csv_row(*m_state.last_stats) : std::string());
       if (!std::filesystem::exists(settings.dir / "timing.csv"))
         write_file_atomic(settings.dir / "timing.csv", timing_header());
     }
@@ -169,8 +172,8 @@ class engine {
   }
 
   void report_progress() {
-    if (!m_progress || m_state.history.empty()) return;
-    const auto& h = m_state.history.back();
+    if (!m_progress || !m_state.last_stats) return;
+    const auto& h = *m_state.last_stats;
     char fields[160];
     std::snprintf(fields, sizeof fields, "best %.6g  mean %.6g", h.best, h.mean);
     m_progress->update(m_state.generation + 1, fields, m_state.evaluations, true);

@@ -87,6 +87,10 @@ void write_file_atomic(const std::filesystem::path& file, const std::string& con
   fsync_path(dir, O_RDONLY | O_DIRECTORY);
 }
 
+void sync_file(const std::filesystem::path& file) {
+  fsync_path(file, O_RDONLY);
+}
+
 std::string dump_pretty(const nlohmann::json& j) {
   return j.dump(2) + "\n";
 }

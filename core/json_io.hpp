@@ -27,6 +27,9 @@ nlohmann::json read_document(const std::filesystem::path& file);
 /// Writes `content` to `file` atomically; throws std::runtime_error on an I/O failure.
 void write_file_atomic(const std::filesystem::path& file, const std::string& content);
 
+/// Flushes `file` (which exists) to the disk; throws std::runtime_error on an I/O failure.
+void sync_file(const std::filesystem::path& file);
+
 /// Pretty-printed canonical JSON with a trailing newline.
 std::string dump_pretty(const nlohmann::json& j);
 

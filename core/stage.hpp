@@ -4,7 +4,7 @@
 // A stage is a plug-in registered per genome type by string id (`stage_registry<G>()`) and
 // works on the engine state. The pipeline must hold exactly one `checkpoint` stage: a resumed
 // run continues with the stage after it, so everything a later stage needs from earlier ones
-// must be in the checkpoint (the evaluated population, the best so far, the history).
+// must be in the checkpoint (the evaluated population, the best so far, the length of stats.csv).
 
 #include <chrono>
 #include <cstdint>
@@ -57,7 +57,11 @@ struct engine_state {
   std::uint64_t next_id = 0;
   population<G> pop;
   std::optional<individual<G>> best;
-  std::vector<generation_stats> history;
+  /// The statistics of the newest logged generation; the whole history is RUN/stats.csv.
+  std::optional<generation_stats> last_stats;
+  /// Bytes of RUN/stats.csv (header and one row per logged generation): a checkpoint records it,
+  /// so that its size does not grow with the run and a resume can cut the file back to it.
+  std::uint64_t stats_csv_bytes = 0;
   nlohmann::json problem_state;
 
   // Scratch passed between the stages after the checkpoint (rebuilt on resume).

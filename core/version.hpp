@@ -6,6 +6,9 @@ namespace gnp {
 const char* version_string() noexcept;
 
 /// Bumped whenever a checkpoint written by this version could not be read by the previous one.
-inline constexpr int checkpoint_format_version = 1;
+/// Version 2 holds the length of stats.csv where version 1 held the whole statistics history.
+inline constexpr int checkpoint_format_version = 2;
+/// The oldest version this gnp still resumes from.
+inline constexpr int checkpoint_oldest_readable_version = 1;
 
 }  // namespace gnp

@@ -82,7 +82,8 @@ class checkpoint_stage final : public stage<G> {
     snap.next_id = s.next_id;
     snap.pop = s.pop;
     snap.best = s.best;
-    snap.history = s.history;
+    snap.last_stats = s.last_stats;
+    snap.stats_csv_bytes = s.stats_csv_bytes;
     snap.problem_state = s.problem_state;
     // The snapshot and the buffer are the task's alone: the next task starts only after finish()
     // has waited for this one.
@@ -90,6 +91,8 @@ class checkpoint_stage final : public stage<G> {
         std::launch::async,
         [&snap, buffer = &m_buffer, timing, dir = s.settings->dir, resume_stage = m_resume_stage] {
           const checkpoint_policy policy = checkpoint_policy_from(snap.config);
+          // The checkpoint names a length of stats.csv: those bytes reach the disk first.
+          sync_file(dir / "stats.csv");
           encode_checkpoint(*buffer, snap, resume_stage, timing, policy.format);
           write_checkpoint_file(dir / "checkpoints", snap.generation, *buffer, policy);
           if (snap.best)

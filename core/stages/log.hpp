@@ -1,6 +1,6 @@
 #pragma once
-// Stage `log`: summarises the evaluated generation into the statistics history and appends the
-// row to RUN/stats.csv.
+// Stage `log`: summarises the evaluated generation and appends its row to RUN/stats.csv, the
+// run's statistics history (the checkpoint keeps only the newest row and the file's length).
 
 #include <fstream>
 
@@ -13,10 +13,12 @@ class log_stage final : public stage<G> {
  public:
   void run(engine_state<G>& s) override {
     const double best_so_far = s.best ? s.best->fitness : std::numeric_limits<double>::quiet_NaN();
-    s.history.push_back(summarize(s.pop, s.generation, s.evaluations, best_so_far));
+    s.last_stats = summarize(s.pop, s.generation, s.evaluations, best_so_far);
+    const std::string row = stats_csv_row(*s.last_stats);
+    s.stats_csv_bytes += row.size();
     if (s.settings == nullptr || s.settings->dir.empty()) return;
     std::ofstream out(s.settings->dir / "stats.csv", std::ios::app);
-    out << stats_csv_row(s.history.back());
+    out << row;
     if (!out)
       throw std::runtime_error("cannot append to " + (s.settings->dir / "stats.csv").string());
   }

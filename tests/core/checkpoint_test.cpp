@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/genomes/real_vector.hpp"
+#include "core/json_io.hpp"
 #include "core/rng.hpp"
 
 namespace gnp {
@@ -171,7 +172,8 @@ engine_state<real_vector> sample_state() {
   generation_stats h;
   h.generation = 3;
   h.best = 0.25;
-  s.history = {h, h};
+  s.last_stats = h;
+  s.stats_csv_bytes = 4321;
   s.problem_state = {{"tables", {1, 2, 3}}};
   return s;
 }
@@ -221,6 +223,53 @@ TEST(Checkpoint, TextRestoresTheSameState) {
   std::string again;
   encode_checkpoint(again, back, 2, {}, "json");
   EXPECT_EQ(again, written);
+}
+
+TEST(Checkpoint, Version1HistoryStillResumesAndImpliesItsStatsCsv) {
+  engine_state<real_vector> s = sample_state();
+  nlohmann::json doc = make_checkpoint(s, 2, {});
+  EXPECT_FALSE(doc.contains("history"));
+  // What a version 1 checkpoint held in place of the length of stats.csv.
+  generation_stats g0, g1;
+  g0.generation = 0;
+  g1.generation = 1;
+  g1.best = 0.5;
+  doc.erase("last_stats");
+  doc.erase("stats_csv_bytes");
+  doc["version"] = 1;
+  doc["history"] = {g0, g1};
+  const auto d = fresh("v1");
+  write_checkpoint_document(d, s.generation, doc, {3, 0, "json"});
+  const nlohmann::json back_doc = read_checkpoint_document(d / "gen-000004.json", "0123abcd");
+  engine_state<real_vector> back;
+  back.population_size = s.pop.size();
+  std::string csv;
+  EXPECT_EQ(restore_checkpoint(back_doc, back, &csv), 2U);
+  EXPECT_EQ(csv, stats_csv_header() + stats_csv_row(g0) + stats_csv_row(g1));
+  EXPECT_EQ(back.stats_csv_bytes, csv.size());
+  ASSERT_TRUE(back.last_stats.has_value());
+  EXPECT_EQ(back.last_stats->best, 0.5);
+}
+
+TEST(Checkpoint, StatsCsvIsCutBackToTheCheckpointAndAForeignOneRefused) {
+  const auto d = fresh("stats");
+  const auto file = d / "stats.csv";
+  const std::string head = "generation,x\n0,1\n", row = "1,2\n";
+  write_file_atomic(file, head + row + "2,3\n3,4\n");
+  cut_stats_csv(file, head.size() + row.size(), 1, row);
+  EXPECT_EQ(read_text_file(file), head + row);
+  // Already the right length: left as it is.
+  cut_stats_csv(file, head.size() + row.size(), 1, row);
+  EXPECT_EQ(read_text_file(file), head + row);
+  try {
+    cut_stats_csv(file, head.size() + row.size() + 10, 2, "2,3\n");
+    FAIL() << "a shorter file";
+  } catch (const input_error& e) {
+    EXPECT_EQ(e.where(), file.string());
+    EXPECT_NE(e.detail().find("needs its first"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(cut_stats_csv(file, head.size() + row.size(), 1, "1,9\n"), input_error);
+  EXPECT_THROW(cut_stats_csv(d / "missing.csv", 5, 1, "1,2\n"), input_error);
 }
 
 }  // namespace

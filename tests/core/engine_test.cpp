@@ -1,5 +1,7 @@
 #include "core/engine.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -142,6 +144,35 @@ TEST(EngineParallel, CheckpointEveryNResumesFromTheNewestMultipleExactly) {
   EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(cut / "stats.csv"));
   EXPECT_EQ(without_timing(full / "checkpoints" / "gen-000024.json"),
             without_timing(cut / "checkpoints" / "gen-000024.json"));
+}
+
+TEST(EngineParallel, CheckpointSizeDoesNotGrowWithTheRunAndTheLastOneResumesExactly) {
+  // 10,000 generations; 2,000 under the sanitizers, whose slowdown would make it a long test.
+  const char* profile = std::getenv("GNP_TEST_PROFILE");
+  const int generations = profile != nullptr && std::string(profile) == "sanitize" ? 2000 : 10000;
+  auto raw = config("rastrigin", generations);
+  raw["checkpoint"]["every"] = generations / 10;
+  const auto full = fresh_dir("long_full"), cut = fresh_dir("long_cut");
+  ASSERT_EQ(run_in(full, raw, 2), 0);
+  const auto all = list_checkpoints(full / "checkpoints");
+  ASSERT_EQ(all.size(), 11U);
+  // Only the digits of the numbers differ from one checkpoint to the next (generation 0 is left
+  // out: its individuals have no parents yet, and ids of one or two digits).
+  std::uintmax_t smallest = std::filesystem::file_size(all[1].second), largest = smallest;
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    smallest = std::min(smallest, std::filesystem::file_size(all[i].second));
+    largest = std::max(largest, std::filesystem::file_size(all[i].second));
+  }
+  EXPECT_LT(static_cast<double>(largest), 1.03 * static_cast<double>(smallest))
+      << smallest << " to " << largest << " bytes";
+  // Resume from the checkpoint before the last one, as after a kill -9 in the last stretch: the
+  // rows of stats.csv after it are cut and computed again.
+  ASSERT_EQ(run_in(cut, raw, 1), 0);
+  std::filesystem::remove(list_checkpoints(cut / "checkpoints").back().second);
+  ASSERT_EQ(resume_in(cut, raw), 0);
+  EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(cut / "stats.csv"));
+  EXPECT_EQ(without_timing(all.back().second),
+            without_timing(cut / "checkpoints" / all.back().second.filename()));
 }
 
 TEST(Engine, CheckpointEveryIsRefusedForIslandRuns) {
