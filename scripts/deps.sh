@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages gnp needs, only those that are missing. Idempotent.
-# Usage: scripts/deps.sh build|test
+# Usage: scripts/deps.sh build|test|peers
 set -euo pipefail
 
 build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohmann-json3-dev
@@ -13,8 +13,12 @@ build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohma
 test_packages=(fuzzylite libfuzzylite-dev clang-format python3 libopenmpi-dev openmpi-bin
   python3-matplotlib python3-scipy chromium chromium-driver python3-selenium)
 
+# The peer libraries of the throughput comparison (bench/peers/run.sh), only when asked.
+peers_packages=(g++ python3 libpagmo-dev python3-deap)
+
 wanted=("${build_packages[@]}")
 if [[ ${1:-build} == test ]]; then wanted+=("${test_packages[@]}"); fi
+if [[ ${1:-build} == peers ]]; then wanted=("${peers_packages[@]}"); fi
 
 missing=()
 for p in "${wanted[@]}"; do
