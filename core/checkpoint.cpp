@@ -72,12 +72,12 @@ void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::
                    const std::string& last_row) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  const std::string needed = "the checkpoint of generation " + std::to_string(generation) +
-                             " needs its first " + std::to_string(bytes) + " bytes";
   if (ec || size < bytes)
-    throw input_error(file.string(), (ec ? std::string("is missing")
-                                         : "holds " + std::to_string(size) + " bytes") +
-                                         "; " + needed + " (the run directory was changed)");
+    throw input_error(
+        file.string(),
+        (ec ? std::string("is missing") : "holds " + std::to_string(size) + " bytes") +
+            "; the checkpoint of generation " + std::to_string(generation) + " needs its first " +
+            std::to_string(bytes) + " bytes (the run directory was changed)");
   std::string tail(std::min<std::uint64_t>(last_row.size(), bytes), '\0');
   {
     std::ifstream in(file, std::ios::binary);

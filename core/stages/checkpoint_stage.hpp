@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <ctime>
 #include <future>
+#include <optional>
 
 #include "core/checkpoint.hpp"
 #include "core/stage.hpp"
@@ -38,8 +39,8 @@ class checkpoint_stage final : public stage<G> {
 
   void run(engine_state<G>& s) override {
     if (s.settings == nullptr || s.settings->dir.empty()) return;
-    if (m_every == 0) m_every = static_cast<std::uint64_t>(checkpoint_policy_from(s.config).every);
-    if (s.generation % m_every != 0) {
+    if (!m_policy) m_policy = checkpoint_policy_from(s.config);
+    if (s.generation % static_cast<std::uint64_t>(m_policy->every) != 0) {
       m_unwritten = &s;
       return;
     }
@@ -87,10 +88,9 @@ class checkpoint_stage final : public stage<G> {
     snap.problem_state = s.problem_state;
     // The snapshot and the buffer are the task's alone: the next task starts only after finish()
     // has waited for this one.
-    m_pending = std::async(
-        std::launch::async,
-        [&snap, buffer = &m_buffer, timing, dir = s.settings->dir, resume_stage = m_resume_stage] {
-          const checkpoint_policy policy = checkpoint_policy_from(snap.config);
+    m_pending =
+        std::async(std::launch::async, [&snap, buffer = &m_buffer, timing, dir = s.settings->dir,
+                                        resume_stage = m_resume_stage, policy = *m_policy] {
           // The checkpoint names a length of stats.csv: those bytes reach the disk first.
           sync_file(dir / "stats.csv");
           encode_checkpoint(*buffer, snap, resume_stage, timing, policy.format);
@@ -105,7 +105,7 @@ class checkpoint_stage final : public stage<G> {
   }
 
   std::size_t m_resume_stage;
-  std::uint64_t m_every = 0;  ///< checkpoint.every, read at the first run
+  std::optional<checkpoint_policy> m_policy;  ///< the config's, read at the first run
   /// The state of the newest generation when its checkpoint was skipped: the engine calls
   /// finish right after this stage at a stop, while the state is still that generation's.
   engine_state<G>* m_unwritten = nullptr;
