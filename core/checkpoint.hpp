@@ -99,6 +99,8 @@ nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stag
   doc["version"] = checkpoint_format_version;
   doc["config"] = s.config;
   doc["config_sha256"] = s.config_hash;
+  // Written only when a stage keeps tallies, so the checkpoints of other runs stay as they were.
+  if (!s.counters.empty()) doc["counters"] = s.counters;
   doc["seed"] = s.seed;
   doc["generation"] = s.generation;
   doc["evaluations"] = s.evaluations;
@@ -159,6 +161,15 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.document(s.config);
   w.key("config_sha256");
   w.string(s.config_hash);
+  if (!s.counters.empty()) {
+    w.key("counters");
+    w.begin_object();
+    for (const auto& [name, count] : s.counters) {
+      w.key(name);
+      w.number(count);
+    }
+    w.end_object();
+  }
   w.key("evaluations");
   w.number(s.evaluations);
   w.key("format");
@@ -259,6 +270,10 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
       field = "stats_csv_bytes";
       s.stats_csv_bytes = doc.at("stats_csv_bytes").get<std::uint64_t>();
     }
+    field = "counters";
+    s.counters.clear();
+    if (doc.contains("counters"))
+      s.counters = doc.at("counters").get<std::map<std::string, std::uint64_t>>();
     field = "problem_state";
     s.problem_state = doc.at("problem_state");
     field = "resume_stage";

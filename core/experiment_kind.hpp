@@ -43,6 +43,7 @@ class basic_experiment_kind final : public experiment_kind {
     if (checkpoints != 1)
       throw input_error("pipeline", "must hold exactly one 'checkpoint' stage, holds " +
                                         std::to_string(checkpoints));
+    check_used_genes(pipeline);
     out["pipeline"] = pipeline;
     // Build once so relations checked by factories (make-up sums, operator ranges) fail here.
     build_parts(out);
@@ -76,6 +77,23 @@ class basic_experiment_kind final : public experiment_kind {
 
  private:
   using parts = typename engine<G>::parts;
+
+  // What an evaluation used is scratch that no checkpoint holds: a resume after a checkpoint
+  // between the evaluation and the stage that reads it would move other genes than the
+  // uninterrupted run.
+  static void check_used_genes(const nlohmann::json& pipeline) {
+    bool record = false;
+    for (std::size_t i = 0; i < pipeline.size(); ++i) {
+      const std::string id = pipeline[i].at("id").get<std::string>();
+      const nlohmann::json& params = pipeline[i].at("params");
+      if (id == "evaluate") record = true;
+      if (id == "checkpoint" || id == "vary") record = false;
+      if (id == "hill_climb" && params.value("genes", std::string("all")) == "used" && !record)
+        throw input_error(join_path(join_path(join_path("pipeline", i), "params"), "genes"),
+                          "'used' needs an evaluate stage before it with no checkpoint or vary "
+                          "stage between them (what the evaluation used is not in a checkpoint)");
+    }
+  }
 
   // Islands migrate right before the checkpoint, so that a checkpoint holds the population after
   // migration and a resume (after the checkpoint stage) never migrates twice.

@@ -4,9 +4,11 @@
 // Operators draw only from the generator they are handed; the engine derives it from
 // (seed, generation, offspring index), so the offspring do not depend on thread scheduling.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/genome.hpp"
 #include "core/registry.hpp"
@@ -28,6 +30,13 @@ class mutation {
   virtual ~mutation() = default;
   /// Changes `g` in place; may leave it unchanged (per-gene rates).
   virtual void apply(G& g, rng& r) const = 0;
+  /// The same move confined to genes of the units in `used` (ascending, as in
+  /// `evaluation::used`), so that it changes what the evaluated individual did. A move that
+  /// knows no units, or an empty `used`, moves as `apply` does.
+  virtual void apply_within(G& g, rng& r, const std::vector<std::uint32_t>& used) const {
+    (void)used;
+    apply(g, r);
+  }
 };
 
 template <Genome G>

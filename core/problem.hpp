@@ -41,6 +41,9 @@ struct eval_context {
 struct evaluation {
   double fitness = 0.0;  ///< higher is better
   std::vector<double> objectives;
+  /// The genome units the evaluation executed, ascending (for `gnp`: the nodes it visited);
+  /// empty when the problem does not say. Hill-climbing can confine its moves to them.
+  std::vector<std::uint32_t> used;
 };
 
 template <Genome G>

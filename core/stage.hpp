@@ -63,9 +63,16 @@ struct engine_state {
   /// so that its size does not grow with the run and a resume can cut the file back to it.
   std::uint64_t stats_csv_bytes = 0;
   nlohmann::json problem_state;
+  /// Tallies stages keep over the whole run (`hill_climb.attempts`, ...): results like the
+  /// population, so a resume carries them on.
+  std::map<std::string, std::uint64_t> counters;
 
   // Scratch passed between the stages after the checkpoint (rebuilt on resume).
   std::vector<std::size_t> parents;
+  /// Per slot, the units the evaluation of this generation used (`evaluation::used`); empty for
+  /// individuals the evaluate stage did not evaluate. Not in the checkpoint: a stage that reads
+  /// it must follow `evaluate` with no checkpoint between them (the experiment checks this).
+  std::vector<std::vector<std::uint32_t>> used;
 
   // Timing of the current generation, seconds per stage id; never part of the results.
   std::map<std::string, double> stage_seconds;

@@ -86,15 +86,32 @@ void gnp_mutation::apply(gnp_genome& g, rng& r) const {
 }
 
 void single_gene_move::apply(gnp_genome& g, rng& r) const {
+  move(g, r, nullptr);
+}
+
+void single_gene_move::apply_within(gnp_genome& g, rng& r,
+                                    const std::vector<std::uint32_t>& used) const {
+  move(g, r, used.empty() ? nullptr : &used);
+}
+
+void single_gene_move::move(gnp_genome& g, rng& r, const std::vector<std::uint32_t>* nodes) const {
+  // The nodes a move may change, ascending: every node, or those of `nodes` in the genome.
+  const std::size_t count = nodes != nullptr ? nodes->size() : g.size();
+  const auto node_at = [&](std::size_t k) -> std::uint32_t {
+    return nodes != nullptr ? (*nodes)[k] : static_cast<std::uint32_t>(k);
+  };
   // Count the genes of each kind, then pick one uniformly among the allowed kinds.
   std::size_t connections = 0, functions = 0, params = 0;
-  for (const auto& node : g.nodes)
+  for (std::size_t k = 0; k < count; ++k) {
+    if (node_at(k) >= g.size()) continue;
+    const gnp_node& node = g.nodes[node_at(k)];
     for (const auto& sub : node.subs) {
       connections += sub.connections.size();
       if (node.type == node_type::start) continue;
       ++functions;
       if (m_space.find(sub.function)->uses_param) ++params;
     }
+  }
   std::size_t total = 0;
   if (m_kind != kind::function) total += connections;
   if (m_kind != kind::connection) total += functions + (m_kind == kind::any ? params : 0);
@@ -103,7 +120,9 @@ void single_gene_move::apply(gnp_genome& g, rng& r) const {
   const bool want_connection = m_kind != kind::function;
   const bool want_function = m_kind != kind::connection;
   const bool want_param = m_kind == kind::any;
-  for (std::uint32_t i = 0; i < g.size(); ++i) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t i = node_at(k);
+    if (i >= g.size()) continue;
     gnp_node& node = g.nodes[i];
     for (std::size_t s = 0; s < node.subs.size(); ++s) {
       sub_node& sub = node.subs[s];

@@ -20,7 +20,9 @@
 //                                 used param), changed as above
 // Every operator draws only from the generator it is given.
 
+#include <cstdint>
 #include <utility>
+#include <vector>
 
 #include "core/operators.hpp"
 #include "evo/gnp_space.hpp"
@@ -64,8 +66,13 @@ class single_gene_move final : public mutation<gnp_genome> {
   single_gene_move(const gnp_space& space, kind k, double param_sd)
       : m_space(space), m_kind(k), m_param_sd(param_sd) {}
   void apply(gnp_genome& g, rng& r) const override;
+  /// One gene of the nodes in `used` (the nodes an evaluation visited), chosen as `apply`
+  /// chooses among all; indices outside the genome are ignored.
+  void apply_within(gnp_genome& g, rng& r, const std::vector<std::uint32_t>& used) const override;
 
  private:
+  void move(gnp_genome& g, rng& r, const std::vector<std::uint32_t>* nodes) const;
+
   const gnp_space& m_space;
   kind m_kind;
   double m_param_sd;

@@ -64,7 +64,10 @@ soccer_problem::soccer_problem(const nlohmann::json& params, const evo::gnp_spac
 }
 
 evaluation soccer_problem::evaluate(evo::gnp_genome& genome, const eval_context& ctx) const {
-  return run(genome, ctx).result;
+  soccer_run r = run(genome, ctx);
+  for (std::uint32_t i = 0; i < r.node_visits.size(); ++i)
+    if (r.node_visits[i] > 0) r.result.used.push_back(i);
+  return std::move(r.result);
 }
 
 soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,

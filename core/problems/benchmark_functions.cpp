@@ -46,7 +46,7 @@ evaluation benchmark_function_problem::evaluate(real_vector& genome, const eval_
     value = evaluate_function(m_function, shifted);
   }
   if (!std::isfinite(value)) throw std::runtime_error("function value is not finite");
-  return {-value, {value}};
+  return {-value, {value}, {}};
 }
 
 namespace {

@@ -8,7 +8,7 @@ namespace {
 
 class noop_problem final : public problem<real_vector> {
  public:
-  evaluation evaluate(real_vector&, const eval_context&) const override { return {0.0, {}}; }
+  evaluation evaluate(real_vector&, const eval_context&) const override { return {0.0, {}, {}}; }
 };
 
 [[maybe_unused]] const bool noop_registered = [] {

@@ -86,6 +86,7 @@ class checkpoint_stage final : public stage<G> {
     snap.last_stats = s.last_stats;
     snap.stats_csv_bytes = s.stats_csv_bytes;
     snap.problem_state = s.problem_state;
+    snap.counters = s.counters;
     // The snapshot and the buffer are the task's alone: the next task starts only after finish()
     // has waited for this one.
     m_pending =

@@ -114,14 +114,19 @@ void register_standard_stages(const nlohmann::json& default_move = nullptr) {
            .integer("top_k", 3, 1, std::nullopt, "how many of the fittest to improve")
            .integer("attempts", 10, 1, std::nullopt, "moves tried per individual")
            .integer("every", 1, 1, std::nullopt, "run every this many generations")
-           .any("move", default_move, "neighbour move: a mutation {id, params} changing one gene"),
+           .any("move", default_move, "neighbour move: a mutation {id, params} changing one gene")
+           .string("genes", "all", {"all", "used"},
+                   "genes a move may change: all, or those of the units (gnp: nodes) the "
+                   "individual's evaluation of this generation executed"),
        [](const nlohmann::json& p, const stage_setup<G>& setup) -> std::unique_ptr<stage<G>> {
          if (p.at("move").is_null()) throw input_error("move", "is required");
          return std::make_unique<hill_climb_stage<G>>(
              static_cast<std::size_t>(p.at("top_k").get<long long>()),
              static_cast<std::size_t>(p.at("attempts").get<long long>()),
              static_cast<std::size_t>(p.at("every").get<long long>()),
-             mutation_registry<G>().create(p.at("move"), "move", setup.space));
+             mutation_registry<G>().create(p.at("move"), "move", setup.space),
+             // Configs resolved before the field existed lack it and mean all genes.
+             p.value("genes", std::string("all")) == "used");
        },
        [](nlohmann::json p, const std::string& path) {
          if (!p.at("move").is_null())

@@ -71,6 +71,7 @@ class vary_stage final : public stage<G> {
       make_child(std::move(g), {a.id});
     }
     s.pop = std::move(next);
+    s.used.clear();  // the records were of the replaced population
   }
 
  private:

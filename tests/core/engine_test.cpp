@@ -21,7 +21,7 @@ class failing_problem final : public problem<real_vector> {
  public:
   evaluation evaluate(real_vector& g, const eval_context& ctx) const override {
     if (ctx.slot == 7) throw std::runtime_error("boom");
-    return {-g.values[0], {}};
+    return {-g.values[0], {}, {}};
   }
 };
 
@@ -89,6 +89,42 @@ TEST(EngineParallel, ThreadCountDoesNotChangeAnyByte) {
   ASSERT_EQ(ca.size(), cb.size());
   for (std::size_t i = 0; i < ca.size(); ++i)
     EXPECT_EQ(without_timing(ca[i].second), without_timing(cb[i].second)) << ca[i].second;
+}
+
+nlohmann::json climbing(int generations) {
+  auto c = config("rastrigin", generations);
+  c["pipeline"] = nlohmann::json::parse(R"([
+    {"id": "evaluate"},
+    {"id": "hill_climb", "params": {"top_k": 2, "attempts": 4, "move": "gaussian", "genes": "used"}},
+    {"id": "log"}, {"id": "checkpoint"}, {"id": "select"},
+    {"id": "vary", "params": {"crossover": "sbx", "mutation": "gaussian"}}])");
+  return c;
+}
+
+TEST(EngineParallel, HillClimbingTalliesItsMovesAndAResumeCarriesThemOn) {
+  const auto full = fresh_dir("climb_full"), part = fresh_dir("climb_part");
+  ASSERT_EQ(run_in(full, climbing(9), 2), 0);
+  ASSERT_EQ(run_in(part, climbing(4), 1), 0);
+  ASSERT_EQ(resume_in(part, climbing(9)), 0);
+  EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(part / "stats.csv"));
+  const auto last = list_checkpoints(full / "checkpoints").back().second;
+  EXPECT_EQ(without_timing(last),
+            without_timing(list_checkpoints(part / "checkpoints").back().second));
+  const auto counters = read_document(last).at("counters");
+  // 9 generations (0..8), 2 individuals, 4 attempts each.
+  EXPECT_EQ(counters.at("hill_climb.attempts"), 9 * 2 * 4);
+  const auto changed = counters.at("hill_climb.changed").get<std::uint64_t>();
+  const auto accepted = counters.at("hill_climb.accepted").get<std::uint64_t>();
+  // The Gaussian mutation moves each gene with a rate: some candidates are their parent.
+  EXPECT_GT(changed, 0u);
+  EXPECT_LT(changed, 9u * 2 * 4);
+  EXPECT_GT(accepted, 0u);
+  EXPECT_LE(accepted, changed);
+  // Runs without the stage write no tallies: their checkpoints are as before.
+  const auto plain = fresh_dir("climb_plain");
+  ASSERT_EQ(run_in(plain, config("rastrigin", 2), 1), 0);
+  EXPECT_FALSE(
+      read_document(list_checkpoints(plain / "checkpoints").back().second).contains("counters"));
 }
 
 TEST(EngineParallel, ResumeEqualsUninterruptedRun) {

@@ -66,6 +66,35 @@ TEST(Experiment, BadConfigsNameTheField) {
             "mutation_offspring must equal population_size 10, got 6");
 }
 
+TEST(Experiment, MovesOnUsedGenesNeedAnEvaluationBeforeThemInTheSameGeneration) {
+  // What an evaluation used is not in a checkpoint: a resume after a checkpoint between the
+  // evaluation and the hill-climbing would move other genes.
+  const char* vary = R"({"id":"vary","params":{"crossover":"sbx","mutation":"gaussian"}})";
+  const auto pipeline = [&](const std::string& stages) {
+    auto c = base();
+    c["pipeline"] = nlohmann::json::parse("[" + stages + "," + vary + "]");
+    return c;
+  };
+  const std::string climb = R"({"id":"hill_climb","params":{"move":"gaussian","genes":"used"}})";
+  EXPECT_EQ(error_of(pipeline(R"({"id":"evaluate"},{"id":"checkpoint"},)" + climb +
+                              R"(,{"id":"select"})")),
+            "pipeline[2].params.genes: 'used' needs an evaluate stage before it with no "
+            "checkpoint or vary stage between them (what the evaluation used is not in a "
+            "checkpoint)");
+  EXPECT_EQ(error_of(pipeline(climb + R"(,{"id":"evaluate"},{"id":"checkpoint"},{"id":"select"})")),
+            "pipeline[0].params.genes: 'used' needs an evaluate stage before it with no "
+            "checkpoint or vary stage between them (what the evaluation used is not in a "
+            "checkpoint)");
+  EXPECT_EQ(error_of(pipeline(R"({"id":"evaluate"},)" + climb +
+                              R"(,{"id":"log"},{"id":"checkpoint"},{"id":"select"})")),
+            "");
+  // All genes (the default) may follow anything.
+  EXPECT_EQ(
+      error_of(pipeline(R"({"id":"evaluate"},{"id":"checkpoint"},)"
+                        R"({"id":"hill_climb","params":{"move":"gaussian"}},{"id":"select"})")),
+      "");
+}
+
 TEST(Experiment, IdentityHashIgnoresStopOnly) {
   auto a = resolve_config(base());
   auto b = a;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <vector>
+
 #include "tests/evo/test_util.hpp"
 
 namespace gnp::evo {
@@ -168,6 +171,54 @@ TEST(GnpOperators, SingleMovesAlwaysChangeExactlyOneGeneKind) {
     move_once(single_gene_move::kind::any, seed, &changed, &functions_only);
     EXPECT_GE(changed, 1u) << seed;
   }
+}
+
+// Nodes whose genes differ between a and b.
+std::vector<std::uint32_t> changed_nodes(const gnp_genome& a, const gnp_genome& b) {
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < a.size(); ++i)
+    if (!(a.nodes[i] == b.nodes[i])) out.push_back(i);
+  return out;
+}
+
+TEST(GnpOperators, MovesWithinUsedNodesChangeOnlyThoseNodes) {
+  const std::vector<std::uint32_t> used = {0, 3, 7};
+  std::set<std::uint32_t> moved;
+  for (const auto k : {single_gene_move::kind::connection, single_gene_move::kind::function,
+                       single_gene_move::kind::structure, single_gene_move::kind::any}) {
+    const single_gene_move op(space(), k, 0.1);
+    for (std::uint64_t seed = 0; seed < 300; ++seed) {
+      gnp_genome g = parent(6);
+      const gnp_genome before = g;
+      rng r(seed);
+      op.apply_within(g, r, used);
+      EXPECT_NO_THROW(space().validate(g));
+      const auto nodes = changed_nodes(before, g);
+      ASSERT_LE(nodes.size(), 1u) << seed;
+      for (const auto i : nodes) {
+        EXPECT_TRUE(i == 0 || i == 3 || i == 7) << "node " << i << ", seed " << seed;
+        moved.insert(i);
+      }
+    }
+  }
+  // Every used node is reachable by a move (the start node through its connection).
+  EXPECT_EQ(moved, (std::set<std::uint32_t>{0, 3, 7}));
+}
+
+TEST(GnpOperators, MovesWithinNoRecordAreTheUnconfinedMoves) {
+  const single_gene_move op(space(), single_gene_move::kind::any, 0.1);
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    gnp_genome a = parent(6), b = parent(6);
+    rng ra(seed), rb(seed);
+    op.apply(a, ra);
+    op.apply_within(b, rb, {});
+    EXPECT_EQ(a, b) << seed;
+  }
+  // Units outside the genome are ignored; with none left there is nothing to move.
+  gnp_genome g = parent(6);
+  rng r(1);
+  op.apply_within(g, r, {100000});
+  EXPECT_EQ(g, parent(6));
 }
 
 TEST(GnpOperators, AreRegisteredForTheGnpKind) {

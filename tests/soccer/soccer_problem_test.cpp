@@ -48,6 +48,22 @@ TEST(SoccerProblem, EvaluationIsDeterministicAndUsesTheGenerationsStarts) {
                                                            "mean_abs_ball_angle_deg"}));
 }
 
+TEST(SoccerProblem, AnEvaluationNamesTheNodesItVisited) {
+  const soccer_problem p = make(false);
+  evo::gnp_genome g = genome(false, 3);
+  const eval_context c{5, 3, 0, tag("evaluate")};
+  const auto run = p.run(g, c);
+  std::vector<std::uint32_t> visited;
+  for (std::uint32_t i = 0; i < run.node_visits.size(); ++i)
+    if (run.node_visits[i] > 0) visited.push_back(i);
+  const evaluation e = p.evaluate(g, c);
+  EXPECT_EQ(e.used, visited);
+  EXPECT_EQ(e.fitness, run.result.fitness);
+  ASSERT_FALSE(e.used.empty());
+  EXPECT_EQ(e.used.front(), 0u);       // the start node
+  EXPECT_LT(e.used.size(), g.size());  // a random graph does not reach every node in 600 steps
+}
+
 TEST(SoccerProblem, CommonStartsAreSharedAcrossIndividuals) {
   // The `pursue` controller as a one-node program ignores the genome's details, so two
   // individuals built around it score identically on the same generation.

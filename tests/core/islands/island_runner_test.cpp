@@ -167,7 +167,7 @@ class island_failing_problem final : public problem<real_vector> {
  public:
   evaluation evaluate(real_vector& g, const eval_context& ctx) const override {
     if (ctx.seed == island_seed(3, 1) && ctx.generation == 2) throw std::runtime_error("boom");
-    return {-g.values[0], {}};
+    return {-g.values[0], {}, {}};
   }
 };
 
