@@ -75,6 +75,7 @@ gnp_program::gnp_program(const gnp_program& o)
   m_traced.reserve(m_q.size());
   for (const auto& f : o.m_functions)
     m_functions.push_back(f->clone());
+  m_learning_functions = o.m_learning_functions;
 }
 
 void gnp_program::reset(const sim::episode_context& ctx) {
@@ -88,8 +89,17 @@ void gnp_program::reset(const sim::episode_context& ctx) {
   m_command = sim::command::stop();
   ++m_node_visits[0];
   ++m_sub_visits[0];
-  for (auto& f : m_functions)
-    f->reset(ctx);
+  m_learning_functions.clear();
+  for (std::uint32_t i = 0; i < m_functions.size(); ++i) {
+    m_functions[i]->reset(ctx);
+    if (m_functions[i]->learns()) m_learning_functions.push_back(i);
+  }
+}
+
+void gnp_program::learn(const sim::observation& next, double reward) {
+  if (m_rl.learning) m_pending_reward += reward;
+  for (const std::uint32_t i : m_learning_functions)
+    m_functions[i]->learn(next, reward);
 }
 
 void gnp_program::end_episode(const sim::observation& last) {

@@ -60,11 +60,9 @@ class gnp_program final : public sim::controller {
 
   void reset(const sim::episode_context& ctx) override;
   sim::command act(const sim::observation& obs) override;
-  bool learns() const override { return m_rl.learning; }
-  void learn(const sim::observation& next, double reward) override {
-    (void)next;
-    m_pending_reward += reward;
-  }
+  /// GNP-RL learning, or a node function that learns on line (evo/node_function.hpp).
+  bool learns() const override { return m_rl.learning || !m_learning_functions.empty(); }
+  void learn(const sim::observation& next, double reward) override;
   void end_episode(const sim::observation& last) override;
   sim::controller_ptr clone() const override { return std::make_unique<gnp_program>(*this); }
   /// {"q": [Q-values in node and sub-node order]}.
@@ -125,6 +123,7 @@ class gnp_program final : public sim::controller {
   execution_options m_exec;
   rl_options m_rl;
   std::vector<std::unique_ptr<node_function>> m_functions;  ///< one per library entry
+  std::vector<std::uint32_t> m_learning_functions;          ///< those that learn this episode
   std::vector<c_node> m_nodes;
   std::vector<c_sub> m_subs;
   std::vector<std::uint32_t> m_connections;

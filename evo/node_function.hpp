@@ -14,7 +14,9 @@
 // forward speed).
 //
 // Stateful functions (a whole controller run as a node) get `reset` before every episode and
-// `end_episode` after it; `clone` must return an independent deep copy (one per executor).
+// `end_episode` after it; `clone` must return an independent deep copy (one per executor). A
+// function that learns on line (a trained controller in learning mode) gets `learn` after each
+// step it drove.
 //
 // Adding a node function: derive from `node_function`, and register it from its source file:
 //
@@ -67,6 +69,16 @@ class node_function {
 
   virtual void reset(const sim::episode_context& ctx) { (void)ctx; }
   virtual void end_episode(const sim::observation& last) { (void)last; }
+
+  /// True when the function learns on line (asked after `reset`): the program then calls
+  /// `learn` after every step in which this function's `process` ran.
+  virtual bool learns() const { return false; }
+  /// `next`: the observation after the step; `reward`: the episode's reward for it (0 when the
+  /// problem gives none). A function may score the step with a reward of its own instead.
+  virtual void learn(const sim::observation& next, double reward) {
+    (void)next;
+    (void)reward;
+  }
 
   virtual std::unique_ptr<node_function> clone() const = 0;
 };

@@ -9,8 +9,9 @@
 // (`gnp::rng::stream(s, {i, gnp::tag("respawn")})`).
 //
 // Registered scenarios (parameters in `gnp list`): `random`, `near-wall`, `close-to-wall-1` ..
-// `close-to-wall-4`, `centre`, `test-set` (a fixed held-out list of starts) and `fixed` (one given
-// start, as read from a start file).
+// `close-to-wall-4`, `centre`, `test-set` (a fixed held-out list of starts), `fixed` (one given
+// start, as read from a start file) and `mixed` (starts and respawns drawn from several of
+// these by weight).
 
 #include <cstdint>
 #include <memory>

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/reward.hpp"
 #include "core/error.hpp"
 
 namespace gnp::evo {
@@ -41,6 +42,36 @@ void motion_node::process(const sim::observation&, double param, sim::command& c
       cmd = sim::command::stop();
       return;
   }
+}
+
+controller_node::controller_node(sim::controller_ptr c, nlohmann::json reward)
+    : m_controller(std::move(c)), m_reward_spec(std::move(reward)) {
+  // Rewards keep no state between steps, but each copy of the node gets its own instance so
+  // that copies on different threads share nothing.
+  if (!m_reward_spec.is_null())
+    m_reward = control::reward_registry().create(m_reward_spec, "reward");
+}
+
+void controller_node::process(const sim::observation& obs, double, sim::command& cmd) {
+  cmd = m_controller->act(obs);
+  if (m_learns) {
+    m_before = obs;
+    m_cmd = cmd;
+    m_acted = true;
+  }
+}
+
+void controller_node::reset(const sim::episode_context& ctx) {
+  m_controller->reset(ctx);
+  m_learns = m_controller->learns();
+  m_acted = false;
+}
+
+void controller_node::learn(const sim::observation& next, double reward) {
+  // A step another node drove is not this controller's to learn from.
+  if (!m_acted) return;
+  m_acted = false;
+  m_controller->learn(next, m_reward ? m_reward->reward(m_before, m_cmd, next) : reward);
 }
 
 namespace {
@@ -117,14 +148,29 @@ void add_motion(const char* id, const char* doc, motion_node::kind k, const char
   add_motion("reverse", "straight back", K::forward, "speed_mps", -0.3, speed_doc);
   node_function_registry().add(
       {"controller", "one step of a registered sim controller (pursue, flc-pursuit, ...)",
-       schema().any("controller", "pursue", "the controller: an id or {id, params}"),
+       schema()
+           .any("controller", "pursue", "the controller: an id or {id, params}")
+           .any("reward", nullptr,
+                "what a learning controller (mode: learning) learns from: null, the episode's "
+                "reward; a reward {id, params}; or \"training\", a trained controller's "
+                "training reward"),
        [](const nlohmann::json& p) -> node_function_ptr {
          return std::make_unique<controller_node>(
-             sim::controller_registry().create(p.at("controller"), "controller"));
+             sim::controller_registry().create(p.at("controller"), "controller"), p.at("reward"));
        },
        [](nlohmann::json p, const std::string& path) {
          p["controller"] =
              sim::controller_registry().resolve(p.at("controller"), join_path(path, "controller"));
+         const std::string reward_path = join_path(path, "reward");
+         if (p.at("reward") == "training") {
+           const auto& c = p.at("controller");
+           if (c.at("id") != "trained")
+             throw input_error(reward_path, "\"training\" needs a trained controller, got '" +
+                                                c.at("id").get<std::string>() + "'");
+           p["reward"] = c.at("params").at("train").at("reward");
+         } else if (!p.at("reward").is_null()) {
+           p["reward"] = control::reward_registry().resolve(p.at("reward"), reward_path);
+         }
          return p;
        }});
   return true;

@@ -19,9 +19,13 @@
 //                                                  by id (`controller`: "pursue",
 //                                                  "flc-pursuit", a trained Fuzzy-RL agent ...)
 
+#include <memory>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "evo/node_function.hpp"
+#include "sim/episode.hpp"
 
 namespace gnp::evo {
 
@@ -61,23 +65,34 @@ class motion_node final : public node_function {
   double m_value;
 };
 
-/// Runs a whole controller for the step.
+/// Runs a whole controller for the step. A controller that learns (a trained one in `mode:
+/// learning`) learns from the steps it drove, rewarded by `reward` (its training reward, say) when
+/// one is given, else by the episode's reward.
 class controller_node final : public node_function {
  public:
-  explicit controller_node(sim::controller_ptr c) : m_controller(std::move(c)) {}
+  /// `reward`: a resolved reward reference (control/reward.hpp), or null.
+  controller_node(sim::controller_ptr c, nlohmann::json reward);
 
   node_type type() const noexcept override { return node_type::processing; }
-  void process(const sim::observation& obs, double, sim::command& cmd) override {
-    cmd = m_controller->act(obs);
-  }
-  void reset(const sim::episode_context& ctx) override { m_controller->reset(ctx); }
+  void process(const sim::observation& obs, double, sim::command& cmd) override;
+  void reset(const sim::episode_context& ctx) override;
   void end_episode(const sim::observation& last) override { m_controller->end_episode(last); }
+  bool learns() const override { return m_learns; }
+  void learn(const sim::observation& next, double reward) override;
   node_function_ptr clone() const override {
-    return std::make_unique<controller_node>(m_controller->clone());
+    return std::make_unique<controller_node>(m_controller->clone(), m_reward_spec);
   }
+  const sim::controller& controller() const noexcept { return *m_controller; }
 
  private:
   sim::controller_ptr m_controller;
+  nlohmann::json m_reward_spec;
+  std::unique_ptr<sim::reward_function> m_reward;  ///< null: the episode's reward
+  bool m_learns = false;
+  // The step this node drove, for its reward.
+  bool m_acted = false;
+  sim::observation m_before;
+  sim::command m_cmd;
 };
 
 }  // namespace gnp::evo

@@ -82,7 +82,7 @@ TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
   const compare_config c = compare_config::from_json(raw, "configs/compare.json");
   EXPECT_EQ(c.scoring_source, "configs/gnp-frl.json");
   EXPECT_EQ(c.seeds.size(), 10u);
-  EXPECT_EQ(c.methods.size(), 15u);
+  EXPECT_EQ(c.methods.size(), 17u);
   EXPECT_EQ(c.reference, "gnp-frl");
   EXPECT_GE(c.pairs.size(), 3u);
   const json flagship = read_json_file(source("configs/gnp-frl.json"));

@@ -107,6 +107,33 @@ TEST(GnpProgram, ALargerBudgetRunsSeveralNodesAndTurnsKeepTheSpeed) {
   EXPECT_EQ(p.act(ball_at(0.0)), sim::command::steer(0.9, 0.0));
 }
 
+TEST(GnpProgram, ForwardsLearningToTheNodeFunctionsThatLearn) {
+  // One learning controller node behind a start node; GNP-RL itself is off.
+  const gnp_space learning = space_from(R"({"library": [{"id": "controller", "count": 2,
+      "params": {"controller": {"id": "fuzzy-rl", "params": {"mode": "learning",
+        "learner": {"alpha": 0.5, "policy": {"schedule": {"start": 0.0}}}}},
+      "reward": "pursuit"}}]})");
+  gnp_genome g;
+  g.nodes = {start(1), node(node_type::processing, 5, {sub("controller", {2})}),
+             node(node_type::processing, 5, {sub("controller", {1})})};
+  gnp_program p(learning, g, {});
+  p.reset({});
+  EXPECT_TRUE(p.learns());
+  // Learning changes what the node does later in the episode (it kept its Q-table).
+  gnp_program frozen_copy(p);
+  for (int step = 0; step < 50; ++step) {
+    const sim::observation before = ball_at(60.0), after = ball_at(55.0);
+    p.act(before);
+    p.learn(after, 0.0);
+  }
+  const gnp_space frozen = space_from(
+      R"({"library": [{"id": "controller", "count": 2, "params": {"controller": "fuzzy-rl"}}]})");
+  gnp_program q(frozen, g, {});
+  q.reset({});
+  EXPECT_FALSE(q.learns());
+  EXPECT_NE(p.act(ball_at(60.0)), frozen_copy.act(ball_at(60.0)));
+}
+
 TEST(GnpProgram, TheGuardEndsEndlessJudgmentLoops) {
   gnp_space s(params_with(R"({"judgment_time": 0, "max_nodes_per_step": 10})"));
   gnp_genome g;

@@ -27,7 +27,7 @@ TEST(Scenario, EveryRegisteredIdGivesValidStarts) {
                          "close-to-wall-3", "close-to-wall-4", "centre", "test-set"})
     EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
   for (const auto& id : ids) {
-    if (id == "fixed") continue;
+    if (id == "fixed" || id == "mixed") continue;  // need parameters (tested below)
     const scenario_ptr sc = make(id);
     for (std::uint64_t i = 0; i < 50; ++i) {
       const start_state s = sc->start(7, i);
@@ -138,6 +138,71 @@ TEST(Scenario, TestSetIsFixedAndIndependentOfTheRunSeed) {
       test_set_scenario(world_def{}, 20, test_set_scenario::default_seed).start(0, 0);
   EXPECT_EQ(first.robot.x_m, again.robot.x_m);
   EXPECT_EQ(make({{"id", "test-set"}, {"params", {{"count", 5}}}})->distinct_starts(), 5u);
+}
+
+// Balls at wall 1 (y = 0) or at wall 3 (the opposite one).
+nlohmann::json two_walls(double wall1_weight, double wall3_weight) {
+  return {{"id", "mixed"},
+          {"params",
+           {{"parts",
+             {{{"scenario", "close-to-wall-1"}, {"weight", wall1_weight}},
+              {{"scenario", "close-to-wall-3"}, {"weight", wall3_weight}}}}}}};
+}
+
+bool at_wall_1(const ball_state& b) {
+  return b.y_m <= 0.05;
+}
+
+TEST(Scenario, MixedDrawsStartsAndRespawnsFromItsPartsByWeight) {
+  const scenario_ptr mixed = make(two_walls(1, 3));
+  const scenario_ptr wall1 = make("close-to-wall-1"), wall3 = make("close-to-wall-3");
+  int starts_at_1 = 0, respawns_at_1 = 0;
+  constexpr int n = 4000;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const start_state s = mixed->start(11, i);
+    EXPECT_NO_THROW(validate_start(s, world_def{}, "mixed"));
+    // A start is its part's own start of that episode.
+    const start_state own = at_wall_1(s.ball) ? wall1->start(11, i) : wall3->start(11, i);
+    EXPECT_EQ(s.robot.x_m, own.robot.x_m) << i;
+    EXPECT_EQ(s.ball.x_m, own.ball.x_m) << i;
+    starts_at_1 += at_wall_1(s.ball);
+    gnp::rng r = gnp::rng::stream(11, {i, gnp::tag("respawn")});
+    respawns_at_1 += at_wall_1(mixed->respawn(r, s.robot));
+  }
+  // Weights 1:3: a quarter at wall 1 (binomial sd about 27 of 4000).
+  EXPECT_NEAR(starts_at_1, n / 4, 120);
+  EXPECT_NEAR(respawns_at_1, n / 4, 120);
+  // Seeded by (seed, episode) alone, as every scenario.
+  EXPECT_EQ(mixed->start(11, 17).ball.x_m, make(two_walls(1, 3))->start(11, 17).ball.x_m);
+  EXPECT_EQ(mixed->distinct_starts(), 0u);
+  // A part of weight 0 never comes up.
+  const scenario_ptr only_3 = make(two_walls(0, 1));
+  for (std::uint64_t i = 0; i < 200; ++i)
+    EXPECT_FALSE(at_wall_1(only_3->start(3, i).ball)) << i;
+}
+
+TEST(Scenario, MixedRefusesBadPartsNamingTheField) {
+  const auto where = [](const nlohmann::json& spec) -> std::string {
+    try {
+      make(spec);
+    } catch (const input_error& e) {
+      return e.where() + ": " + e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(where("mixed").rfind("scenario.params.parts: ", 0), 0u) << where("mixed");
+  EXPECT_EQ(where({{"id", "mixed"}, {"params", {{"parts", nlohmann::json::array()}}}})
+                .rfind("scenario.params.parts: ", 0),
+            0u);
+  EXPECT_EQ(where(two_walls(0, 0)).rfind("scenario.params.parts: ", 0), 0u);
+  EXPECT_EQ(where(two_walls(-1, 1)).rfind("scenario.params.parts[0].weight: ", 0), 0u);
+  auto c = two_walls(1, 1);
+  c["params"]["parts"][1]["scenario"] = "close-to-wall-5";
+  EXPECT_EQ(where(c).rfind("scenario.params.parts[1].scenario.id: ", 0), 0u) << where(c);
+  c["params"]["parts"][1]["scenario"] = two_walls(1, 1);
+  EXPECT_EQ(where(c).rfind("scenario.params.parts[1].scenario: ", 0), 0u) << where(c);
+  c["params"]["parts"][1] = {{"weight", 1}};
+  EXPECT_EQ(where(c).rfind("scenario.params.parts[1].scenario: ", 0), 0u) << where(c);
 }
 
 TEST(Scenario, BadParametersNameTheField) {

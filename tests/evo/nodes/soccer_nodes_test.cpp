@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "sim/controllers/pursue.hpp"
 
 namespace gnp::evo {
@@ -81,6 +82,88 @@ TEST(SoccerNodes, TheControllerNodeRunsARegisteredController) {
     EXPECT_EQ(d, c);
   }
   EXPECT_THROW(make({{"id", "controller"}, {"params", {{"controller", "nobody"}}}}), input_error);
+}
+
+nlohmann::json learning_node(const nlohmann::json& reward) {
+  return {{"id", "controller"},
+          {"params",
+           {{"controller",
+             {{"id", "fuzzy-rl"},
+              {"params",
+               {{"mode", "learning"},
+                {"learner", {{"alpha", 0.5}, {"policy", {{"schedule", {{"start", 0.0}}}}}}}}}}},
+            {"reward", reward}}}};
+}
+
+sim::observation facing(double angle) {
+  sim::observation o;
+  o.ball_angle_deg = angle;
+  o.ball_distance_m = 0.5;
+  return o;
+}
+
+/// The node's controller state after it drives `drives` steps of three, each rewarded `reward`
+/// by the episode; in the other steps another node drives.
+nlohmann::json learned(const nlohmann::json& reward_spec, double reward, int drives) {
+  auto node = make(learning_node(reward_spec));
+  node->reset({});
+  EXPECT_TRUE(node->learns());
+  for (int step = 0; step < 3; ++step) {
+    sim::command c;
+    if (step < drives) node->process(facing(40.0 - 20.0 * step), 0.5, c);
+    node->learn(facing(30.0 - 20.0 * step), reward);
+  }
+  return dynamic_cast<const controller_node&>(*node).controller().to_json();
+}
+
+TEST(SoccerNodes, ALearningControllerNodeLearnsFromTheStepsItDroveOnly) {
+  const nlohmann::json before = [] {
+    auto node = make(learning_node(nullptr));
+    return dynamic_cast<const controller_node&>(*node).controller().to_json();
+  }();
+  // Rewarded by the episode: what it learns depends on the episode's reward.
+  EXPECT_NE(learned(nullptr, 1.0, 3), before);
+  EXPECT_NE(learned(nullptr, 1.0, 3), learned(nullptr, -1.0, 3));
+  // Steps another node drove teach it nothing.
+  EXPECT_EQ(learned(nullptr, 1.0, 0), before);
+  EXPECT_NE(learned(nullptr, 1.0, 1), learned(nullptr, 1.0, 3));
+  // With a reward of its own the episode's reward is ignored.
+  const nlohmann::json own = "pursuit";
+  EXPECT_NE(learned(own, 1.0, 3), before);
+  EXPECT_EQ(learned(own, 1.0, 3), learned(own, -1.0, 3));
+  // A frozen controller does not learn.
+  auto frozen = make({{"id", "controller"}, {"params", {{"controller", "fuzzy-rl"}}}});
+  frozen->reset({});
+  EXPECT_FALSE(frozen->learns());
+}
+
+TEST(SoccerNodes, TheTrainingRewardNeedsATrainedController) {
+  try {
+    make(learning_node("training"));
+    FAIL() << "accepted";
+  } catch (const input_error& e) {
+    EXPECT_EQ(e.where(), "node.params.reward");
+    EXPECT_NE(std::string(e.what()).find("needs a trained controller, got 'fuzzy-rl'"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    make(learning_node("no-such-reward"));
+    FAIL() << "accepted";
+  } catch (const input_error& e) {
+    EXPECT_EQ(e.where(), "node.params.reward.id");
+  }
+  const auto resolved = node_function_registry().resolve(
+      {{"id", "controller"},
+       {"params",
+        {{"controller",
+          {{"id", "trained"},
+           {"params",
+            {{"mode", "learning"},
+             {"train", {{"reward", {{"id", "wall-avoidance"}}}, {"steps", 100}}}}}}},
+         {"reward", "training"}}}},
+      "node");
+  EXPECT_EQ(resolved.at("params").at("reward").at("id"), "wall-avoidance");
 }
 
 }  // namespace
