@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
+#include "core/run_lock.hpp"
 #include "core/signals.hpp"
 #include "evo/graph_export.hpp"
 #include "replay/replay_page.hpp"
@@ -237,6 +238,8 @@ int run_compare(const compare_config& c, const compare_options& o, std::ostream&
   std::error_code ec;
   fs::create_directories(o.out / "methods", ec);
   if (ec) throw input_error("--out", "cannot create " + o.out.string() + ": " + ec.message());
+  // Two compares of one report would race on its summary files and method-seed folders.
+  const run_lock lock(o.out, "gnp compare --out " + o.out.string());
   const suite_test st(c);
   const auto plan = make_plan(c, o.out);
   const std::size_t total = c.methods.size() * c.seeds.size();

@@ -8,17 +8,26 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace gnp {
 
+/// `text` as a message may show it: bytes that are not printable (control bytes, broken UTF-8)
+/// become '?', and text longer than `max` bytes is cut at a character boundary, the cut said
+/// with the full length, so a 3 MB key or a binary file never reaches the terminal whole.
+std::string excerpt(std::string_view text, std::size_t max);
+
 class input_error : public std::runtime_error {
  public:
+  /// Longest location and description a message shows (see excerpt).
+  static constexpr std::size_t max_where = 240, max_detail = 480;
+
   /// `where` is a field path (`stop.generations`), a file (`runs/a/config.json`) or both
-  /// (`runs/a/config.json: seed`); `what` says what is wrong, with the offending value.
+  /// (`runs/a/config.json: seed`); `what` says what is wrong, with the offending value. Both
+  /// are shown through `excerpt`: input that reaches a message is the user's, of any size.
   input_error(const std::string& where, const std::string& what)
-      : std::runtime_error(where.empty() ? what : where + ": " + what),
-        m_where(where),
-        m_detail(what) {}
+      : input_error(excerpt(where, max_where), excerpt(what, max_detail), 0) {}
 
   const std::string& where() const noexcept { return m_where; }
   const std::string& detail() const noexcept { return m_detail; }
@@ -37,6 +46,11 @@ class input_error : public std::runtime_error {
   }
 
  private:
+  input_error(std::string where, std::string what, int)
+      : std::runtime_error(where.empty() ? what : where + ": " + what),
+        m_where(std::move(where)),
+        m_detail(std::move(what)) {}
+
   std::string m_where;
   std::string m_detail;
 };

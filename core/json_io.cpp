@@ -17,6 +17,9 @@
 namespace gnp {
 
 std::string read_text_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw input_error(file.string(), "is a directory, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw input_error(file.string(), "cannot open file");
   std::ostringstream os;
@@ -24,12 +27,23 @@ std::string read_text_file(const std::filesystem::path& file) {
   return os.str();
 }
 
+std::string json_error_text(const nlohmann::json::exception& e) {
+  // nlohmann prefixes its messages with "[json.exception.parse_error.101] ".
+  std::string text = e.what();
+  if (text.rfind("[json.exception.", 0) == 0) {
+    const auto end = text.find("] ");
+    if (end != std::string::npos) text.erase(0, end + 2);
+  }
+  return text;
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& file) {
   const std::string text = read_text_file(file);
   try {
     return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw input_error(file.string(), "not valid JSON: " + std::string(e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // Syntax errors, and numbers no double holds (1e400).
+    throw input_error(file.string(), "not valid JSON: " + json_error_text(e));
   }
 }
 
@@ -39,7 +53,7 @@ nlohmann::json read_document(const std::filesystem::path& file) {
   try {
     return nlohmann::json::from_cbor(bytes);
   } catch (const nlohmann::json::exception& e) {
-    throw input_error(file.string(), "not valid CBOR: " + std::string(e.what()));
+    throw input_error(file.string(), "not valid CBOR: " + json_error_text(e));
   }
 }
 
@@ -61,6 +75,18 @@ void fsync_path(const std::filesystem::path& p, int flags) {
 
 }  // namespace
 
+namespace {
+// A half-written temporary is nobody's, and on a full disk it is what keeps the next write
+// failing: it goes before the failure is reported (with the write's errno).
+[[noreturn]] void fail_and_remove(int fd, const char* what, const std::filesystem::path& tmp) {
+  const int err = errno;
+  ::close(fd);
+  ::unlink(tmp.c_str());
+  errno = err;
+  io_failure(what, tmp);
+}
+}  // namespace
+
 void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
   const std::filesystem::path tmp = dir / ("." + file.filename().string() + ".tmp");
@@ -72,18 +98,19 @@ void write_file_atomic(const std::filesystem::path& file, const std::string& con
       const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
       if (n < 0) {
         if (errno == EINTR) continue;
-        ::close(fd);
-        io_failure("cannot write", tmp);
+        fail_and_remove(fd, "cannot write", tmp);
       }
       done += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0) {
-      ::close(fd);
-      io_failure("cannot fsync", tmp);
-    }
+    if (::fsync(fd) != 0) fail_and_remove(fd, "cannot fsync", tmp);
     ::close(fd);
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) io_failure("cannot rename to", file);
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    errno = err;
+    io_failure("cannot rename to", file);
+  }
   fsync_path(dir, O_RDONLY | O_DIRECTORY);
 }
 

@@ -17,6 +17,9 @@
 
 namespace gnp {
 
+/// A nlohmann exception's message without its "[json.exception.type.N] " prefix.
+std::string json_error_text(const nlohmann::json::exception& e);
+
 /// Parses a JSON file (comments allowed); a missing file or a syntax error is an `input_error`
 /// naming the file (and the byte offset of a syntax error).
 nlohmann::json read_json_file(const std::filesystem::path& file);

@@ -1,7 +1,9 @@
 #include "core/schema.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -120,15 +122,35 @@ nlohmann::json check_value(const param_spec& spec, const nlohmann::json& v,
   }
   double x = 0.0;
   if (spec.type == param_type::integer) {
-    // 3.0 is accepted as an integer (JSON writers often emit it); 3.5 is not.
-    if (v.is_number_integer()) {
-      x = static_cast<double>(v.get<long long>());
+    // Integers stay integers (a seed above 2^53 must not be rounded through a double) and must
+    // fit a signed 64-bit field; 3.0 is accepted (JSON writers often emit it), 3.5 is not, and
+    // a float is an integer only where a double holds every integer (|x| <= 2^53).
+    constexpr double exact = 9007199254740992.0;  // 2^53
+    long long n = 0;
+    if (v.is_number_unsigned()) {
+      if (v.get<std::uint64_t>() > static_cast<std::uint64_t>(LLONG_MAX))
+        fail("must be at most 9223372036854775807, got " + v.dump());
+      n = static_cast<long long>(v.get<std::uint64_t>());
+    } else if (v.is_number_integer()) {
+      n = v.get<long long>();
     } else if (v.is_number_float() && std::isfinite(v.get<double>()) &&
                std::floor(v.get<double>()) == v.get<double>()) {
-      x = v.get<double>();
+      if (std::abs(v.get<double>()) >= 9223372036854775808.0)  // 2^63
+        fail("must be an integer of at most 9223372036854775807, got " + v.dump());
+      if (std::abs(v.get<double>()) > exact)
+        fail(
+            "must be an integer of at most 2^53 when written with a fraction or an exponent "
+            "(write the digits), got " +
+            v.dump());
+      n = static_cast<long long>(v.get<double>());
     } else {
       fail("must be an integer, got " + type_name(v));
     }
+    if (spec.min && static_cast<double>(n) < *spec.min)
+      fail("must be >= " + format_bound(*spec.min) + ", got " + v.dump());
+    if (spec.max && static_cast<double>(n) > *spec.max)
+      fail("must be <= " + format_bound(*spec.max) + ", got " + v.dump());
+    return n;
   } else {
     if (!v.is_number()) fail("must be a number, got " + type_name(v));
     x = v.get<double>();
@@ -138,7 +160,6 @@ nlohmann::json check_value(const param_spec& spec, const nlohmann::json& v,
     fail("must be >= " + format_bound(*spec.min) + ", got " + v.dump());
   if (spec.max && x > *spec.max)
     fail("must be <= " + format_bound(*spec.max) + ", got " + v.dump());
-  if (spec.type == param_type::integer) return static_cast<long long>(x);
   return x;
 }
 

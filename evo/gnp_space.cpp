@@ -117,6 +117,12 @@ gnp_space::gnp_space(const nlohmann::json& params) {
     m_library.push_back(std::move(e));
   }
   if (m_processings.empty()) throw input_error("library", "needs at least one processing function");
+  // A graph without a processing node never acts: the robot would stand still whatever evolves.
+  std::uint64_t processing_nodes = 0;
+  for (const std::uint32_t i : m_processings)
+    processing_nodes += m_library[i].count;
+  if (processing_nodes == 0)
+    throw input_error("library", "gives no processing node: every processing function has count 0");
   if (m_node_count < 2)
     throw input_error("library", "the counts give " + std::to_string(m_node_count) +
                                      " nodes; at least 2 are needed besides the start node");

@@ -48,6 +48,8 @@ class condition_parser {
   }
 
  private:
+  static constexpr int max_nesting = 64;
+
   const std::string* peek() const { return m_pos < m_tokens.size() ? &m_tokens[m_pos] : nullptr; }
   std::string previous() const { return m_pos == 0 ? "if" : m_tokens[m_pos - 1]; }
 
@@ -71,8 +73,14 @@ class condition_parser {
     const std::string* t = peek();
     if (!t) throw std::invalid_argument("expected a variable after " + quoted(previous()));
     if (*t == "(") {
+      // The parser recurses once per level: a bound keeps a hostile file from exhausting the
+      // stack (real rule bases nest a few levels).
+      if (++m_depth > max_nesting)
+        throw std::invalid_argument("parentheses nested more than " + std::to_string(max_nesting) +
+                                    " deep");
       ++m_pos;
       parse_or();
+      --m_depth;
       if (!peek() || *peek() != ")")
         throw std::invalid_argument("expected ')' after " + quoted(previous()) +
                                     (peek() ? ", got " + quoted(*peek()) : std::string()));
@@ -137,6 +145,7 @@ class condition_parser {
   const std::vector<input_variable>& m_inputs;
   const std::vector<output_variable>& m_outputs;
   std::size_t m_pos = 0;
+  int m_depth = 0;
   std::vector<condition_token> m_postfix;
 };
 

@@ -86,10 +86,14 @@ q_table q_table::parse(const json& j, const std::string& path) {
   const std::string where = join_path(path, "values");
   if (it == j.end()) throw input_error(where, "missing");
   detail::read_array(*it, where, states);
+  // Every row's length is checked before the table is allocated: the sizes a file claims are
+  // then bounded by what the file holds (a claim of 10^9 actions would otherwise allocate first).
+  for (std::size_t s = 0; s < states; ++s)
+    detail::read_array((*it)[s], join_path(where, s), actions);
   q_table t(states, actions);
   for (std::size_t s = 0; s < states; ++s) {
     const std::string row_path = join_path(where, s);
-    const json& row = detail::read_array((*it)[s], row_path, actions);
+    const json& row = (*it)[s];
     for (std::size_t a = 0; a < actions; ++a)
       t(s, a) = detail::read_number(row[a], join_path(row_path, a));
   }

@@ -10,7 +10,8 @@ const gnp::schema& episode_schema() {
   static const gnp::schema s = [] {
     const episode_options d;
     gnp::schema out;
-    out.integer("steps", static_cast<long long>(d.steps), 1, 1e12, "control steps per episode")
+    out.integer("steps", static_cast<long long>(d.steps), 1, static_cast<double>(max_episode_steps),
+                "control steps per episode")
         .string("on_reach", "respawn", {"respawn", "end"},
                 "after reaching the ball: respawn it (continuous pursuit) or end the episode")
         .string("reach_point", "front", {"front", "centre"},

@@ -39,6 +39,12 @@ namespace gnp::sim {
 enum class reach_action { respawn, end };
 enum class reach_point { front, centre };
 
+/// Upper limits of what one request may ask for, so that a typo such as 1e12 steps is refused
+/// where it enters instead of failing to allocate: 10^7 control steps per episode (46 hours of
+/// simulated time at 60 Hz) and 10^6 episodes per command or evaluation.
+inline constexpr long long max_episode_steps = 10'000'000;
+inline constexpr long long max_episodes = 1'000'000;
+
 struct episode_options {
   std::uint64_t steps = 3600;  ///< control steps (3600 = one minute at 60 Hz)
   reach_action on_reach = reach_action::respawn;

@@ -1,11 +1,13 @@
 #include "soccer/run_directory.hpp"
 
+#include <optional>
 #include <ostream>
 
 #include "control/model_cache.hpp"
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
+#include "core/run_lock.hpp"
 
 namespace gnp::soccer {
 
@@ -45,11 +47,17 @@ bool use_newest_checkpoint(const fs::path& run_dir, const std::string& config_ha
 
 namespace {
 
+std::string lock_command(const fs::path& dir, run_start start) {
+  return (start == run_start::fresh ? "gnp run --out " : "gnp resume ") + dir.string();
+}
+
+/// `lock`: empty when the caller holds no lock on the directory yet.
 int start_fresh(const nlohmann::json& resolved, const run_request& request,
-                const run_or_resume_options& o) {
+                const run_or_resume_options& o, std::optional<run_lock>& lock) {
   const fs::path& dir = request.settings.dir;
   // Built before anything is written, so a config the factories refuse leaves no directory.
   auto exp = make_experiment(resolved);
+  if (!lock) lock.emplace(dir, lock_command(dir, o.start));
   if (o.start == run_start::fresh) {
     prepare_run_directory(dir);
   } else {
@@ -64,17 +72,34 @@ int start_fresh(const nlohmann::json& resolved, const run_request& request,
   return exp->run(request);
 }
 
+// Temporary files a write left when it failed half-way (a full disk, a kill during the write):
+// they are nobody's, and on a full disk they are what keeps the next write failing.
+void remove_leftover_temporaries(const fs::path& dir) {
+  for (const fs::path& d : {dir, dir / "checkpoints"}) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (name.size() > 5 && name.front() == '.' && name.ends_with(".tmp") &&
+          it->is_regular_file(ec))
+        fs::remove(it->path(), ec);
+    }
+  }
+}
+
 }  // namespace
 
 int run_or_resume(const nlohmann::json& resolved, const run_request& request,
                   const run_or_resume_options& o) {
   const fs::path& dir = request.settings.dir;
-  if (o.start == run_start::fresh) return start_fresh(resolved, request, o);
+  std::optional<run_lock> lock;
+  if (o.start == run_start::fresh) return start_fresh(resolved, request, o, lock);
   if (!fs::exists(dir / "config.json")) {
     if (o.start == run_start::resume)
       throw input_error(dir.string(), "not a run directory (no config.json)");
-    return start_fresh(resolved, request, o);
+    return start_fresh(resolved, request, o, lock);
   }
+  lock.emplace(dir, lock_command(dir, o.start));
+  remove_leftover_temporaries(dir);
   int status = 0;
   const bool resumed =
       use_newest_checkpoint(dir, config_identity_hash(resolved), true, o.warnings,
@@ -90,9 +115,15 @@ int run_or_resume(const nlohmann::json& resolved, const run_request& request,
                               status = exp->resume(doc, request);
                             });
   if (resumed) return status;
-  if (o.start == run_start::resume)
-    throw input_error((dir / "checkpoints").string(), "no valid checkpoint to resume from");
-  return start_fresh(resolved, request, o);
+  // Killed before its first checkpoint, or every checkpoint set aside: nothing to continue, so
+  // the run starts again from generation 0 where it is (config.json, stats.csv and best.json are
+  // written anew; the node models it trained are kept).
+  if (o.warnings != nullptr && o.start == run_start::resume)
+    *o.warnings << "gnp: " << (dir / "checkpoints").string()
+                << " holds no valid checkpoint; starting the run again from generation 0\n";
+  run_or_resume_options again = o;
+  again.start = run_start::resume_or_fresh;
+  return start_fresh(resolved, request, again, lock);
 }
 
 soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where) {

@@ -84,8 +84,14 @@ struct eval_batch {
 
 eval_batch resolve_batch(const eval_options& o) {
   if (o.steps < 1) throw input_error("--steps", "must be >= 1, got " + std::to_string(o.steps));
+  if (o.steps > sim::max_episode_steps)
+    throw input_error("--steps", "must be <= " + std::to_string(sim::max_episode_steps) + ", got " +
+                                     std::to_string(o.steps));
   if (o.episodes < 0)
     throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
+  if (o.episodes > sim::max_episodes)
+    throw input_error("--episodes", "must be <= " + std::to_string(sim::max_episodes) + ", got " +
+                                        std::to_string(o.episodes));
   if (o.threads < 0)
     throw input_error("--threads", "must be >= 0, got " + std::to_string(o.threads));
   eval_batch b;

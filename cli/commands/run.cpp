@@ -15,6 +15,7 @@
 #include "core/islands/manifest.hpp"
 #include "core/islands/mpi_link.hpp"
 #include "core/json_io.hpp"
+#include "core/run_lock.hpp"
 #include "core/signals.hpp"
 #include "soccer/run_directory.hpp"
 
@@ -72,6 +73,16 @@ int finish_run(int status, const nlohmann::json& resolved, const run_request& re
   return status;
 }
 
+/// Sets raw[section][key] for a flag; a section that is there but no object is the file's error,
+/// reported as resolving it would (the flag cannot be applied to it).
+void override_field(nlohmann::json& raw, const char* section, const char* key,
+                    const nlohmann::json& value, const std::string& where) {
+  if (raw.contains(section) && !raw.at(section).is_null() && !raw.at(section).is_object())
+    throw input_error(where + ": " + section,
+                      std::string("must be an object, got ") + raw.at(section).type_name());
+  raw[section][key] = value;
+}
+
 int run(const run_options& o) {
   // Node models named by the config are trained while it is resolved, before the run directory
   // exists; they are saved into it once it does.
@@ -81,14 +92,15 @@ int run(const run_options& o) {
   if (!raw.is_object()) throw input_error(where, "a config must be a JSON object");
   // Flags override the file; they are checked like any other field of the config.
   if (o.seed) raw["seed"] = *o.seed;
-  if (o.generations) raw["stop"]["generations"] = *o.generations;
-  if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
-  if (!o.checkpoint_format.empty()) raw["checkpoint"]["format"] = o.checkpoint_format;
-  if (o.checkpoint_every) raw["checkpoint"]["every"] = *o.checkpoint_every;
+  if (o.generations) override_field(raw, "stop", "generations", *o.generations, where);
+  if (o.max_evaluations) override_field(raw, "stop", "max_evaluations", *o.max_evaluations, where);
+  if (!o.checkpoint_format.empty())
+    override_field(raw, "checkpoint", "format", o.checkpoint_format, where);
+  if (o.checkpoint_every) override_field(raw, "checkpoint", "every", *o.checkpoint_every, where);
   if (o.islands) {
     if (*o.islands < 1)
       throw input_error("--islands", "must be >= 1, got " + std::to_string(*o.islands));
-    raw["islands"]["count"] = *o.islands;
+    override_field(raw, "islands", "count", *o.islands, where);
   }
   std::optional<mpi_session> session;
   if (launched_by_mpi()) {
@@ -136,6 +148,7 @@ int run(const run_options& o) {
   }
   install_stop_handlers();
   if (resolved.contains("islands")) {
+    const run_lock lock(dir, "gnp run --out " + dir.string());
     soccer::prepare_run_directory(dir);
     write_file_atomic(dir / "config.json", dump_pretty(resolved));
     control::save_models(dir / "models");
@@ -170,8 +183,10 @@ int resume(const resume_options& o) {
   control::set_model_cache_directory(dir / "models");
   control::set_model_log(o.quiet ? nullptr : &std::cerr);
   const bool changed = o.generations.has_value() || o.max_evaluations.has_value();
-  if (o.generations) raw["stop"]["generations"] = *o.generations;
-  if (o.max_evaluations) raw["stop"]["max_evaluations"] = *o.max_evaluations;
+  if (o.generations)
+    override_field(raw, "stop", "generations", *o.generations, config_file.string());
+  if (o.max_evaluations)
+    override_field(raw, "stop", "max_evaluations", *o.max_evaluations, config_file.string());
   const nlohmann::json resolved = resolve_config_from(raw, config_file.string());
   const std::string hash = config_identity_hash(resolved);
   const run_request request = make_request(dir, o.threads, o.quiet);
@@ -215,6 +230,7 @@ int resume(const resume_options& o) {
       find_resume_point(dir, resolved.at("islands").at("count").get<std::size_t>(), hash, nullptr);
       write_file_atomic(config_file, dump_pretty(resolved));
     }
+    const run_lock lock(dir, "gnp resume " + dir.string());
     install_stop_handlers();
     return resume_islands_in_process(resolved, request, asked);
   }

@@ -66,8 +66,14 @@ void print_table(const std::vector<sim::episode_metrics>& all, std::ostream& out
 
 int run_sim(const sim_options& o) {
   if (o.steps < 1) throw input_error("--steps", "must be >= 1, got " + std::to_string(o.steps));
+  if (o.steps > sim::max_episode_steps)
+    throw input_error("--steps", "must be <= " + std::to_string(sim::max_episode_steps) + ", got " +
+                                     std::to_string(o.steps));
   if (o.episodes < 1)
     throw input_error("--episodes", "must be >= 1, got " + std::to_string(o.episodes));
+  if (o.episodes > sim::max_episodes)
+    throw input_error("--episodes", "must be <= " + std::to_string(sim::max_episodes) + ", got " +
+                                        std::to_string(o.episodes));
   if (o.threads < 0)
     throw input_error("--threads", "must be >= 0, got " + std::to_string(o.threads));
   if (o.scenario.empty() == o.start.empty())

@@ -31,6 +31,39 @@ expect_bad_input "checkpoint.every: must be >= 1, got 0" "$GNP" run --config "$S
 expect_bad_input "checkpoint.every: an island run writes a checkpoint every generation, got 5" \
   "$GNP" run --config "$SRC/configs/rastrigin.json" --checkpoint-every 5 --islands 2 --out x
 expect_bad_input "unknownfit.json: problem.id" "$GNP" config validate unknownfit.json
+# Numbers that do not fit their field are refused, never wrapped or rounded; no library text.
+mk bigseed 'c["seed"] = 2**63'
+expect_bad_input "bigseed.json: seed: must be at most 9223372036854775807" \
+  "$GNP" run --config bigseed.json --out x
+mk hugeseed 'c["seed"] = 10**30'
+expect_bad_input "hugeseed.json: seed: must be an integer of at most 9223372036854775807" \
+  "$GNP" run --config hugeseed.json --out x
+"$PY" -c 'print(open("bigseed.json").read().replace("9223372036854775808", "1e400"))' >overflow.json
+expect_bad_input "overflow.json: not valid JSON: number overflow parsing '1e400'" \
+  "$GNP" run --config overflow.json --out x
+out=$("$GNP" run --config overflow.json --out x 2>&1 || true)
+[[ $out != *"json.exception"* ]] || fail "library text in a message: $out"
+mk stoparray 'c["stop"] = [1, 2]'
+expect_bad_input "stoparray.json: stop: must be an object, got array" \
+  "$GNP" run --config stoparray.json --generations 3 --out x
+mkdir -p adir
+expect_bad_input "adir: is a directory, not a file" "$GNP" run --config adir --out x
+mk longkey 'c["k" * 3000000] = 1'
+out=$("$GNP" config validate longkey.json 2>&1 || true)
+[[ ${#out} -lt 600 && $out == *"bytes in all): unknown key"* ]] ||
+  fail "a 3 MB unknown key was not cut: ${out:0:200}..."
+# Sizes that could not be met are refused where they enter.
+mk longepisode 'c.update({"genome": {"id": "gnp"}, "problem": {"id": "soccer", "params": {"episode": {"steps": 10**12}}}}); c.pop("pipeline")'
+expect_bad_input "longepisode.json: problem.params.episode.steps: must be <= 1e+07" \
+  "$GNP" run --config longepisode.json --out x
+expect_bad_input "--episodes: must be <= 1000000, got 2000000000" \
+  "$GNP" sim --controller pursue --steps 10 --episodes 2000000000
+expect_bad_input "--steps: must be <= 10000000" "$GNP" eval --controller pursue --steps 1000000000000
+[[ ! -e x ]] || fail "a refused run left a directory behind"
+mk maxseed 'c["seed"] = 2**63 - 1; c["stop"] = {"generations": 2}'
+"$GNP" run --config maxseed.json --out maxseed --quiet
+"$GNP" resume maxseed --generations 3 --quiet || fail "a run with seed 2^63 - 1 does not resume"
+grep -q '"seed": 9223372036854775807' maxseed/config.json || fail "seed 2^63 - 1 was not kept exact"
 [[ ! -e x ]] || fail "a refused run left a directory behind"
 # The shipped experiment configs and the documented default validate (compare.json and
 # compare-flagship.json are suites of them, checked by gnp compare's own tests).

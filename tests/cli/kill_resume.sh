@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # kill -9 at 20 moments spread over a run, with checkpoints every generation and every third:
-# each time the run is resumed (or, killed before its first checkpoint, started again) and ends
-# with the same stats.csv and final checkpoint as the uninterrupted run. The moments come from a
-# fixed sequence, so a failure can be repeated.
+# each time the run is resumed (killed before its first checkpoint, `gnp resume` starts it again
+# in place) and ends with the same stats.csv and final checkpoint as the uninterrupted run. The
+# moments come from a fixed sequence, so a failure can be repeated.
 source "$(dirname "$0")/lib.bash"
 generations=40
 kills=20
@@ -35,12 +35,15 @@ for k in $(seq 1 "$kills"); do
   kill -9 "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   newest=$(ls cut/checkpoints 2>/dev/null | grep '^gen-' | tail -n 1 || true)
-  if [[ -z $newest ]]; then
+  if [[ ! -f cut/config.json ]]; then
+    # Killed before the run directory held a config: nothing of it to continue.
     rm -rf cut
     "$GNP" run --config slow.json --threads 1 --out cut --quiet --checkpoint-every "$every"
-    newest="(none)"
+    newest="(no config.json)"
   else
-    "$GNP" resume cut --threads 1 --quiet
+    # Killed before its first checkpoint, resume starts the run again in place.
+    "$GNP" resume cut --threads 1 --quiet 2>/dev/null
+    [[ -n $newest ]] || newest="(none)"
   fi
   same_run "ref$every" cut --final-only
   echo "kill $k (every $every): newest checkpoint $newest; finished run identical"

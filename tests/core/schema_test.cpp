@@ -55,6 +55,26 @@ TEST(Schema, ErrorsNameTheFieldAndValue) {
   EXPECT_EQ(error_of(s, 3), "evolution: must be an object, got integer 3");
 }
 
+TEST(Schema, IntegersAreExactAndMustFitSixtyFourBits) {
+  schema s;
+  s.integer("seed", 1, 0, std::nullopt, "seed");
+  const auto seed = [&](const nlohmann::json& v) {
+    return s.resolve({{"seed", v}}, "c").at("seed");
+  };
+  // Above 2^53 a double would round: 2^53 + 1 stays itself.
+  EXPECT_EQ(seed(9007199254740993LL).get<long long>(), 9007199254740993LL);
+  EXPECT_EQ(seed(9223372036854775807ULL).get<long long>(), 9223372036854775807LL);
+  EXPECT_EQ(seed(3.0).get<long long>(), 3);
+  EXPECT_EQ(error_of(s, {{"seed", 9223372036854775808ULL}}),
+            "evolution.seed: must be at most 9223372036854775807, got 9223372036854775808");
+  EXPECT_EQ(error_of(s, {{"seed", 1e30}}),
+            "evolution.seed: must be an integer of at most 9223372036854775807, got 1e+30");
+  EXPECT_EQ(error_of(s, {{"seed", 1e17}}),
+            "evolution.seed: must be an integer of at most 2^53 when written with a fraction or "
+            "an exponent (write the digits), got 1e+17");
+  EXPECT_EQ(error_of(s, {{"seed", 3.5}}), "evolution.seed: must be an integer, got number 3.5");
+}
+
 TEST(Schema, RequiredParameter) {
   schema s;
   param_spec p{"file", param_type::string, nullptr, {}, {}, {}, "model file"};

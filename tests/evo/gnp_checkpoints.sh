@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # GNP checkpoints: the compact genome encoding; checkpoints and best.json in the earlier keyed
-# form still resume, evaluate and show; a bad genome in a checkpoint is refused with exit 2 and
-# a message naming the individual and the field.
+# form still resume, evaluate and show; a bad genome in a checkpoint is named by individual and
+# field: `eval` refuses it with exit 2, `resume` sets the checkpoint aside.
 source "$(dirname "$0")/../cli/lib.bash"
 "$PY" - "$SRC/configs/gnp-rl-pursuit.json" short.json <<'PYEOF'
 import json, sys
@@ -48,7 +48,8 @@ PYEOF
 "$GNP" resume old --generations 4 --threads 1 --quiet
 same_run ref old --final-only
 
-# A bad genome in the only checkpoint: resume and eval refuse it naming the individual's field.
+# A bad genome in the only checkpoint: eval refuses it naming the individual's field; resume sets
+# it aside naming the field.
 corrupt() {
   cp -r ref "$1"
   find "$1/checkpoints" -name 'gen-*.json' ! -name gen-000003.json -delete
@@ -65,8 +66,13 @@ json.dump(doc, open(path, "w"))
 PYEOF
 }
 corrupt bad_q q
-expect_bad_input "population[5].genome.nodes[3].subs[1].q: must be a number" \
-  "$GNP" resume bad_q --generations 6 --quiet
+# Resume sets the checkpoint aside naming the field and, with no other one left, starts the run
+# again from generation 0.
+out=$("$GNP" resume bad_q --generations 6 --quiet 2>&1) || fail "resume past a bad genome failed: $out"
+[[ $out == *"population[5].genome.nodes[3].subs[1].q: must be a number"* ]] ||
+  fail "the bad field was not named: $out"
+[[ $out == *"starting the run again from generation 0"* && -f bad_q/checkpoints/gen-000003.json.corrupt ]] ||
+  fail "the bad checkpoint was not set aside, or the run not started again: $out"
 corrupt bad_loop loop
 expect_bad_input "nodes[3].subs[1].connections[0]: a node may not connect to itself" \
   "$GNP" eval bad_loop --top 1 --scenario centre

@@ -120,6 +120,9 @@ TEST(GnpSpace, RejectsBadParameters) {
             std::string::npos);
   EXPECT_NE(error_of(R"({"library": [{"id": "stop", "count": 1}]})").find("at least 2 are needed"),
             std::string::npos);
+  // Validates, but could never act: refused.
+  EXPECT_EQ(error_of(R"({"library": ["ball_angle", {"id": "stop", "count": 0}]})"),
+            "library: gives no processing node: every processing function has count 0");
 }
 
 }  // namespace

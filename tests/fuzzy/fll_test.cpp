@@ -90,6 +90,22 @@ TEST(Fll, ReportsBadRulesAtTheirLine) {
       std::string::npos);
 }
 
+TEST(Fll, BoundsTheNestingOfParenthesesAndCutsWhatItEchoes) {
+  const auto nested = [](int depth) {
+    return header + "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n  rule: if " +
+           std::string(static_cast<std::size_t>(depth), '(') + "x is low" +
+           std::string(static_cast<std::size_t>(depth), ')') + " then y is small\n";
+  };
+  EXPECT_EQ(error_of(nested(64)), "no error");
+  EXPECT_EQ(error_of(nested(65)).rfind("bad.fll:13: parentheses nested more than 64 deep in ", 0),
+            0u);
+  // 20,000 levels once exhausted the stack; the message shows a cut excerpt of the rule.
+  const std::string deep = error_of(nested(20000));
+  EXPECT_EQ(deep.rfind("bad.fll:13: parentheses nested more than 64 deep in ", 0), 0u);
+  EXPECT_LT(deep.size(), 600u);
+  EXPECT_NE(deep.find(" bytes in all)"), std::string::npos) << deep;
+}
+
 TEST(Fll, ValidationErrorsNameTheFileAndThePart) {
   EXPECT_EQ(
       error_of(header + "RuleBlock: r\n  implication: none\n  rule: if x is low then y is small\n"),

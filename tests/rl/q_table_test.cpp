@@ -75,6 +75,11 @@ TEST(QTable, BadJsonNamesTheField) {
   EXPECT_EQ(error_where(j), "node.q.values: expected 2 entries, got 3");
   EXPECT_EQ(error_where(json::array()), "node.q: must be an object");
   EXPECT_THROW(json::array().get<q_table>(), input_error);
+  // Sizes the file claims but does not hold are refused before anything is allocated (10^12
+  // values would be 8 TB).
+  j = good;
+  j["actions"] = 1'000'000'000'000LL;
+  EXPECT_EQ(error_where(j), "node.q.values[0]: expected 1000000000000 entries, got 2");
 }
 
 TEST(ValueTable, JsonRoundTripAndValidation) {
