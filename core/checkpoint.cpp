@@ -1,8 +1,12 @@
 #include "core/checkpoint.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
+
+#include "core/sha256.hpp"
 
 namespace gnp {
 
@@ -22,7 +26,13 @@ std::optional<std::uint64_t> generation_of_file_name(
   if (digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
   const std::string ext = file.substr(dot + 1);
   for (const char* e : extensions)
-    if (ext == e) return std::stoull(digits);
+    if (ext == e) {
+      // More digits than a generation count holds is no checkpoint name.
+      std::uint64_t g = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), g);
+      if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+      return g;
+    }
   return std::nullopt;
 }
 
@@ -59,13 +69,85 @@ void write_checkpoint_file(const std::filesystem::path& dir, std::uint64_t gener
 
 void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
                                const nlohmann::json& doc, const checkpoint_policy& policy) {
+  nlohmann::json sealed = doc;
+  sealed[checkpoint_checksum_key] = checkpoint_checksum_placeholder();
+  std::string bytes;
   if (policy.format == "cbor") {
-    const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(doc);
-    write_checkpoint_file(dir, generation, std::string(bytes.begin(), bytes.end()), policy);
+    const std::vector<std::uint8_t> cbor = nlohmann::json::to_cbor(sealed);
+    bytes.assign(cbor.begin(), cbor.end());
   } else {
     // Compact: a population of graphs pretty-printed is several times larger and slower.
-    write_checkpoint_file(dir, generation, doc.dump() + "\n", policy);
+    bytes = sealed.dump() + "\n";
   }
+  seal_checkpoint(bytes, policy.format);
+  write_checkpoint_file(dir, generation, bytes, policy);
+}
+
+namespace {
+
+/// The bytes of the top-level `content_sha256` with value `value`, as each format encodes them.
+std::string checksum_field(const std::string& format, const std::string& value) {
+  const std::string key = checkpoint_checksum_key;
+  if (format == "cbor") {
+    // A text string of 14 bytes (major type 3, length in the initial byte), then one of 64
+    // (major type 3, one length byte).
+    std::string out(1, static_cast<char>(0x60 + key.size()));
+    out += key;
+    out += static_cast<char>(0x78);
+    out += static_cast<char>(value.size());
+    return out + value;
+  }
+  return "\"" + key + "\":\"" + value + "\"";
+}
+
+/// The checksum of a checkpoint's bytes, less the value of its top-level `timing`: timing differs
+/// between two runs that computed the same, and their checkpoints, checksum included, should
+/// then differ in timing alone. The keys are written in sorted order, so `timing` is the last
+/// key but `version`, and the last occurrences of the two keys are the top-level ones.
+std::string content_hash(const std::string& bytes, const std::string& format) {
+  const bool cbor = format == "cbor";
+  const std::string timing =
+      cbor ? std::string(1, static_cast<char>(0x66)) + "timing" : std::string(",\"timing\":");
+  const std::string version =
+      cbor ? std::string(1, static_cast<char>(0x67)) + "version" : std::string(",\"version\":");
+  const std::size_t t = bytes.rfind(timing);
+  const std::size_t v = bytes.rfind(version);
+  if (t == std::string::npos || v == std::string::npos || v < t) return sha256_hex(bytes);
+  const std::size_t value = t + timing.size();
+  std::string without;
+  without.reserve(bytes.size() - (v - value));
+  without.append(bytes, 0, value).append(bytes, v, std::string::npos);
+  return sha256_hex(without);
+}
+
+}  // namespace
+
+void seal_checkpoint(std::string& bytes, const std::string& format) {
+  const std::string field = checksum_field(format, checkpoint_checksum_placeholder());
+  const std::size_t at = bytes.find(field);
+  if (at == std::string::npos)
+    throw std::logic_error("seal_checkpoint: no content_sha256 placeholder in the checkpoint");
+  const std::string hash = content_hash(bytes, format);
+  bytes.replace(at + field.size() - hash.size() - (format == "cbor" ? 0 : 1), hash.size(), hash);
+}
+
+void check_checkpoint_seal(const std::string& bytes, const std::string& format,
+                           const nlohmann::json& doc) {
+  if (doc.at("version").get<int>() < 3) return;
+  const auto it = doc.find(checkpoint_checksum_key);
+  if (it == doc.end() || !it->is_string() || it->get<std::string>().size() != 64)
+    throw corrupt_checkpoint(std::string(checkpoint_checksum_key) + ": missing");
+  const std::string value = it->get<std::string>();
+  const std::string field = checksum_field(format, value);
+  const std::size_t at = bytes.find(field);
+  if (at == std::string::npos)
+    throw corrupt_checkpoint(std::string(checkpoint_checksum_key) + ": not found in the file");
+  std::string zeroed = bytes;
+  zeroed.replace(at, field.size(), checksum_field(format, checkpoint_checksum_placeholder()));
+  if (content_hash(zeroed, format) != value)
+    throw corrupt_checkpoint(std::string(checkpoint_checksum_key) +
+                             ": the content does not match its checksum (the file was changed "
+                             "after it was written)");
 }
 
 void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::uint64_t generation,
@@ -97,10 +179,18 @@ void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::
 nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
                                         const std::string& expected_config_hash) {
   nlohmann::json doc;
+  std::string bytes;
+  const std::string format = file.extension() == ".cbor" ? "cbor" : "json";
   try {
-    doc = read_document(file);
+    bytes = read_text_file(file);
+    doc = format == "cbor" ? nlohmann::json::from_cbor(bytes)
+                           : nlohmann::json::parse(bytes, nullptr, true, true);
   } catch (const input_error& e) {
     throw corrupt_checkpoint(e.detail());
+  } catch (const nlohmann::json::exception& e) {
+    throw corrupt_checkpoint(
+        std::string(format == "cbor" ? "not valid CBOR: " : "not valid JSON: ") +
+        json_error_text(e));
   }
   if (!doc.is_object()) throw corrupt_checkpoint("not a JSON object");
   const std::string where = file.string();
@@ -125,6 +215,15 @@ nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
                           doc.at("config_sha256").get<std::string>().substr(0, 12) +
                           "...) than the run's config.json (" + expected_config_hash.substr(0, 12) +
                           "...)");
+  check_checkpoint_seal(bytes, format, doc);
+  // A file renamed, or a generation edited in a checkpoint without a checksum.
+  const auto named = generation_of_file_name(file.filename().string(), "gen-", {"json", "cbor"});
+  if (named && (!doc.contains("generation") || !doc.at("generation").is_number_unsigned() ||
+                doc.at("generation").get<std::uint64_t>() != *named))
+    throw corrupt_checkpoint(
+        "generation: " +
+        (doc.contains("generation") ? doc.at("generation").dump() : std::string("missing")) +
+        " does not match the file name");
   return doc;
 }
 

@@ -14,6 +14,13 @@
 // `input_error` naming the file and the field; a document that does not parse or lacks a field
 // is reported as `corrupt_checkpoint`, so resume can skip it and fall back to an older one.
 //
+// Since format version 3 a checkpoint carries `content_sha256`, the SHA-256 of the file's bytes
+// with that value written as 64 zeros and without the value of `timing` (`seal_checkpoint`), so
+// two runs that computed the same write the same checksum. Reading recomputes it: a file changed
+// after it was written (a flipped digit of a gene, an edited fitness or generation) is reported
+// as corrupt, set aside and an older checkpoint used, as for a truncated one. The checksum
+// guards against accidents and edits by hand, not against someone who recomputes it.
+//
 // A JSON checkpoint is written as text straight from the state (`append_checkpoint_text`), without
 // an intermediate nlohmann document: for a population of graphs the document's allocations, and
 // copying and freeing it, cost several times more than the text. The bytes are those of
@@ -38,6 +45,21 @@
 namespace gnp {
 
 inline constexpr const char* checkpoint_format_name = "gnp-checkpoint";
+inline constexpr const char* checkpoint_checksum_key = "content_sha256";
+/// The value a checkpoint is encoded with before `seal_checkpoint` puts its checksum there.
+inline const std::string& checkpoint_checksum_placeholder() {
+  static const std::string zeros(64, '0');
+  return zeros;
+}
+
+/// Computes the checksum of `bytes`, a checkpoint encoded in `format` ("json" or "cbor") with
+/// the placeholder as its `content_sha256`, and writes it over the placeholder.
+void seal_checkpoint(std::string& bytes, const std::string& format);
+
+/// Throws corrupt_checkpoint when `bytes` (the file, in `format`), whose document is `doc`, does
+/// not carry the checksum of its content. Checkpoints before format version 3 have none.
+void check_checkpoint_seal(const std::string& bytes, const std::string& format,
+                           const nlohmann::json& doc);
 
 class corrupt_checkpoint : public std::runtime_error {
  public:
@@ -49,6 +71,9 @@ struct checkpoint_policy {
   int keep_every = 0;           ///< also keep generations divisible by this; 0: none
   std::string format = "json";  ///< "json" or "cbor"
   int every = 1;                ///< write generations divisible by this (and the last one)
+  /// While the previous write is in flight, skip a due generation (not a keep_every one, not
+  /// the last) instead of waiting for it.
+  bool coalesce = false;
 };
 
 /// `gen-000042.json`
@@ -99,6 +124,7 @@ nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stag
   doc["version"] = checkpoint_format_version;
   doc["config"] = s.config;
   doc["config_sha256"] = s.config_hash;
+  doc[checkpoint_checksum_key] = checkpoint_checksum_placeholder();
   // Written only when a stage keeps tallies, so the checkpoints of other runs stay as they were.
   if (!s.counters.empty()) doc["counters"] = s.counters;
   doc["seed"] = s.seed;
@@ -161,6 +187,8 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.document(s.config);
   w.key("config_sha256");
   w.string(s.config_hash);
+  w.key(checkpoint_checksum_key);
+  w.string(checkpoint_checksum_placeholder());
   if (!s.counters.empty()) {
     w.key("counters");
     w.begin_object();
@@ -214,10 +242,11 @@ void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t r
     const std::vector<std::uint8_t> bytes =
         nlohmann::json::to_cbor(make_checkpoint(s, resume_stage, timing));
     out.assign(bytes.begin(), bytes.end());
-    return;
+  } else {
+    append_checkpoint_text(out, s, resume_stage, timing);
+    out += '\n';
   }
-  append_checkpoint_text(out, s, resume_stage, timing);
-  out += '\n';
+  seal_checkpoint(out, format);
 }
 
 /// Restores the evolving part of an engine state; returns the resume stage index. A version 1
@@ -277,7 +306,12 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
     field = "problem_state";
     s.problem_state = doc.at("problem_state");
     field = "resume_stage";
-    return doc.at("resume_stage").get<std::size_t>();
+    const auto resume_stage = doc.at("resume_stage").get<std::size_t>();
+    if (s.config.contains("pipeline") && resume_stage >= s.config.at("pipeline").size())
+      throw corrupt_checkpoint("resume_stage: " + std::to_string(resume_stage) +
+                               " is past the pipeline's " +
+                               std::to_string(s.config.at("pipeline").size()) + " stages");
+    return resume_stage;
   } catch (const corrupt_checkpoint&) {
     throw;
   } catch (const std::exception& e) {

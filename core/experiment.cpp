@@ -86,6 +86,10 @@ const schema& checkpoint_schema() {
     t.integer("every", 1, 1, std::nullopt,
               "write the checkpoint of every generation divisible by this, and always the last "
               "one (at a stop or a signal); not part of the identity");
+    t.boolean("coalesce", true,
+              "when the previous checkpoint is still being written, go on and write a later "
+              "generation instead of waiting (generations divisible by keep_every and the last "
+              "one are always written); not part of the identity; island runs always wait");
     return t;
   }();
   return s;
@@ -159,7 +163,10 @@ std::string config_identity_hash(const nlohmann::json& resolved) {
   identity.erase("stop");
   identity.erase("after_run");
   // How often the state is saved does not change what the run computes.
-  if (identity.contains("checkpoint")) identity["checkpoint"].erase("every");
+  if (identity.contains("checkpoint")) {
+    identity["checkpoint"].erase("every");
+    identity["checkpoint"].erase("coalesce");
+  }
   // How long islands wait for each other is a property of the machine, not of the experiment.
   if (identity.contains("islands")) identity["islands"].erase("timeout_seconds");
   return sha256_hex(identity.dump());

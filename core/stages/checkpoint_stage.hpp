@@ -13,8 +13,12 @@
 //
 // With `checkpoint.every` N only generations divisible by N are written, and the last generation
 // of a run (a stop criterion or a signal) always is: `finish` writes it when its generation was
-// skipped. Which generations are written depends only on the config, so runs still compare file
-// for file.
+// skipped. With `checkpoint.coalesce` (the default) a due generation whose predecessor's write
+// is still in flight is skipped too, unless `keep_every` keeps it: the loop never waits for the
+// disk, and the next generation after the write ends is written instead, the newest state. Which
+// generations those are depends on timing; what each written one holds does not, and neither
+// does anything the run computes. `coalesce: false` makes the written set depend only on the
+// config again (runs then compare file for file).
 
 #include <chrono>
 #include <cstdint>
@@ -40,7 +44,10 @@ class checkpoint_stage final : public stage<G> {
   void run(engine_state<G>& s) override {
     if (s.settings == nullptr || s.settings->dir.empty()) return;
     if (!m_policy) m_policy = checkpoint_policy_from(s.config);
-    if (s.generation % static_cast<std::uint64_t>(m_policy->every) != 0) {
+    const bool due = s.generation % static_cast<std::uint64_t>(m_policy->every) == 0;
+    const bool kept = m_policy->keep_every > 0 &&
+                      s.generation % static_cast<std::uint64_t>(m_policy->keep_every) == 0;
+    if (!due || (m_policy->coalesce && !kept && in_flight())) {
       m_unwritten = &s;
       return;
     }
@@ -60,6 +67,11 @@ class checkpoint_stage final : public stage<G> {
  private:
   void wait() {
     if (m_pending.valid()) m_pending.get();
+  }
+
+  bool in_flight() const {
+    return m_pending.valid() &&
+           m_pending.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
   }
 
   void write(engine_state<G>& s) {

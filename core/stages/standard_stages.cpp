@@ -10,6 +10,10 @@ checkpoint_policy checkpoint_policy_from(const nlohmann::json& config) {
   p.format = c.at("format").get<std::string>();
   // Configs resolved before the field existed lack it and mean every generation.
   p.every = c.contains("every") ? static_cast<int>(c.at("every").get<long long>()) : 1;
+  // Configs resolved before `coalesce` existed wait for every write, as then. An island run
+  // always does: each manifest names every island's checkpoint of one generation.
+  p.coalesce =
+      c.contains("coalesce") && c.at("coalesce").get<bool>() && !config.contains("islands");
   return p;
 }
 

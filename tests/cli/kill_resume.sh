@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# kill -9 at 20 moments spread over a run, with checkpoints every generation and every third:
+# kill -9 at 20 moments spread over a run, with coalesced checkpoints (the default) and every third:
 # each time the run is resumed (killed before its first checkpoint, `gnp resume` starts it again
 # in place) and ends with the same stats.csv and final checkpoint as the uninterrupted run. The
 # moments come from a fixed sequence, so a failure can be repeated.

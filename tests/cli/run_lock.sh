@@ -11,7 +11,7 @@ c = json.load(open(sys.argv[1]))
 c["population_size"] = 20
 c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 20000}}
 c["stop"] = {"generations": 100000}
-c["checkpoint"] = {"keep_last": 3, "keep_every": 0}
+c["checkpoint"] = {"keep_last": 3, "keep_every": 0, "coalesce": False}  # gen 1 is waited for
 print(json.dumps(c))
 PY
 "$GNP" run --config slow.json --threads 1 --out held --quiet &

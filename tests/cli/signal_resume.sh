@@ -8,7 +8,7 @@ c = json.load(open(sys.argv[1]))
 c["population_size"] = 40
 c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 4000}}
 c["stop"] = {"generations": 30}
-c["checkpoint"] = {"keep_last": 50, "keep_every": 0}
+c["checkpoint"] = {"keep_last": 50, "keep_every": 0, "coalesce": False}  # gen 3 is waited for
 print(json.dumps(c))
 PY
 "$GNP" run --config slow.json --threads 2 --out ref --quiet

@@ -184,11 +184,20 @@ TEST(Checkpoint, TextEqualsTheDocument) {
   std::string text;
   append_checkpoint_text(text, s, 2, timing);
   EXPECT_EQ(text, make_checkpoint(s, 2, timing).dump());
+  // Encoding seals the text: the placeholder becomes the checksum, nothing else changes.
   std::string encoded = "old content";
   encode_checkpoint(encoded, s, 2, timing, "json");
-  EXPECT_EQ(encoded, text + "\n");
+  nlohmann::json sealed = nlohmann::json::parse(encoded);
+  const std::string checksum = sealed.at(checkpoint_checksum_key).get<std::string>();
+  EXPECT_NE(checksum, checkpoint_checksum_placeholder());
+  sealed[checkpoint_checksum_key] = checkpoint_checksum_placeholder();
+  EXPECT_EQ(sealed.dump() + "\n", text + "\n");
+  EXPECT_EQ(encoded.size(), text.size() + 1);
   encode_checkpoint(encoded, s, 2, timing, "cbor");
-  EXPECT_EQ(nlohmann::json::from_cbor(encoded), nlohmann::json::parse(text));
+  nlohmann::json from_cbor = nlohmann::json::from_cbor(encoded);
+  // The CBOR file has a checksum of its own bytes.
+  from_cbor[checkpoint_checksum_key] = checkpoint_checksum_placeholder();
+  EXPECT_EQ(from_cbor, nlohmann::json::parse(text));
 
   // With no best yet.
   engine_state<real_vector> t = sample_state();

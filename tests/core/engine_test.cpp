@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
@@ -40,7 +41,9 @@ nlohmann::json config(const std::string& problem, int generations) {
           {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 6}}}}},
           {"problem", problem},
           {"stop", {{"generations", generations}}},
-          {"checkpoint", {{"keep_last", 100}}}};
+          // Every generation written, so that runs compare file for file (coalescing is tested
+          // on its own below).
+          {"checkpoint", {{"keep_last", 100}, {"coalesce", false}}}};
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
@@ -162,6 +165,7 @@ TEST(EngineParallel, CheckpointEveryNWritesItsMultiplesAndTheLastGenerationWithT
     for (auto* doc : {&a, &b}) {
       doc->erase("timing");
       doc->at("config").at("checkpoint").erase("every");
+      doc->erase(checkpoint_checksum_key);  // over the config, `every` included
     }
     EXPECT_EQ(a, b) << name;
   }
@@ -209,6 +213,46 @@ TEST(EngineParallel, CheckpointSizeDoesNotGrowWithTheRunAndTheLastOneResumesExac
   EXPECT_EQ(read_text_file(full / "stats.csv"), read_text_file(cut / "stats.csv"));
   EXPECT_EQ(without_timing(all.back().second),
             without_timing(cut / "checkpoints" / all.back().second.filename()));
+}
+
+TEST(EngineParallel, CoalescedCheckpointsHoldWhatTheWaitingOnesHoldAndKeepTheirMilestones) {
+  // 600 cheap generations: most end while the previous checkpoint is still being written.
+  auto waiting = config("rastrigin", 600);
+  waiting["checkpoint"] = {{"keep_last", 100000}, {"keep_every", 100}, {"coalesce", false}};
+  auto coalesced = waiting;
+  coalesced["checkpoint"]["coalesce"] = true;
+  EXPECT_EQ(config_identity_hash(resolve_config(waiting)),
+            config_identity_hash(resolve_config(coalesced)));
+  const auto all = fresh_dir("wait_all"), some = fresh_dir("coalesced");
+  ASSERT_EQ(run_in(all, waiting, 1), 0);
+  ASSERT_EQ(run_in(some, coalesced, 1), 0);
+  EXPECT_EQ(read_text_file(all / "stats.csv"), read_text_file(some / "stats.csv"));
+  const auto written = checkpoint_generations(some);
+  EXPECT_EQ(checkpoint_generations(all).size(), 600u);
+  // The milestones and the last generation are always there.
+  for (const std::uint64_t g : {0, 100, 200, 300, 400, 500, 599})
+    EXPECT_NE(std::find(written.begin(), written.end(), g), written.end()) << g;
+  // Each written one is the waiting run's of that generation, but for the policy itself.
+  const auto normalized = [](const std::filesystem::path& file) {
+    nlohmann::json j = read_document(file);
+    j.erase("timing");
+    j.erase(checkpoint_checksum_key);
+    j.at("config").at("checkpoint").erase("coalesce");
+    return j;
+  };
+  for (const std::uint64_t g : written)
+    EXPECT_EQ(normalized(some / "checkpoints" / checkpoint_file_name(g, "json")),
+              normalized(all / "checkpoints" / checkpoint_file_name(g, "json")))
+        << g;
+  std::cout << "coalescing wrote " << written.size() << " of 600 generations\n";
+  // A resume from one of them in the middle ends as the uninterrupted run.
+  const std::uint64_t middle = written[written.size() / 2];
+  for (const std::uint64_t g : written)
+    if (g > middle) std::filesystem::remove(some / "checkpoints" / checkpoint_file_name(g, "json"));
+  ASSERT_EQ(resume_in(some, coalesced), 0);
+  EXPECT_EQ(read_text_file(all / "stats.csv"), read_text_file(some / "stats.csv"));
+  EXPECT_EQ(normalized(some / "checkpoints" / "gen-000599.json"),
+            normalized(all / "checkpoints" / "gen-000599.json"));
 }
 
 TEST(Engine, CheckpointEveryIsRefusedForIslandRuns) {
@@ -287,7 +331,7 @@ TEST(Engine, EvaluationBudgetStopsTheRun) {
 
 TEST(Engine, RetentionKeepsLastAndEveryNth) {
   auto raw = config("sphere", 25);
-  raw["checkpoint"] = {{"keep_last", 2}, {"keep_every", 10}};
+  raw["checkpoint"] = {{"keep_last", 2}, {"keep_every", 10}, {"coalesce", false}};
   const auto d = fresh_dir("retention");
   ASSERT_EQ(run_in(d, raw, 1), 0);
   std::vector<std::uint64_t> gens;

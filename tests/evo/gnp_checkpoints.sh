@@ -12,7 +12,7 @@ c["problem"]["params"]["episodes"] = 1
 c["problem"]["params"]["episode"] = {"steps": 150}
 vary = c["pipeline"][-1]["params"]
 vary["elites"], vary["crossover_offspring"], vary["mutation_offspring"] = 1, 5, 6
-c["checkpoint"] = {"keep_last": 10, "keep_every": 0}
+c["checkpoint"] = {"keep_last": 10, "keep_every": 0, "coalesce": False}  # gen 3 is used
 json.dump(c, open(sys.argv[2], "w"), indent=1)
 PYEOF
 "$GNP" run --config short.json --threads 2 --out ref --quiet --generations 4
@@ -35,6 +35,9 @@ for name in os.listdir(run + "/checkpoints"):
     doc = json.load(open(path))
     for ind in doc["population"] + [doc["best"]]:
         ind["genome"] = keyed(ind["genome"])
+    # Files of those versions had no checksum (format version 2).
+    doc["version"] = 2
+    doc.pop("content_sha256")
     json.dump(doc, open(path, "w"))
 best = json.load(open(run + "/best.json"))
 best["individual"]["genome"] = keyed(best["individual"]["genome"])
@@ -57,6 +60,10 @@ corrupt() {
 import json, sys
 path, how = sys.argv[1], sys.argv[2]
 doc = json.load(open(path))
+# Written by hand, as a version without checksums would (format version 2); the checksum of
+# version 3 is tested in tests/cli/checkpoint_refusals.sh.
+doc["version"] = 2
+doc.pop("content_sha256")
 sub = doc["population"][5]["genome"]["nodes"][3][2][1]
 if how == "q":
     sub[2] = "x"

@@ -12,7 +12,7 @@ c["problem"]["params"]["episodes"] = 2
 c["problem"]["params"]["episode"] = {"steps": 200}
 vary = c["pipeline"][-1]["params"]
 vary["elites"], vary["crossover_offspring"], vary["mutation_offspring"] = 1, 10, 13
-c["checkpoint"] = {"keep_last": 10, "keep_every": 0}
+c["checkpoint"] = {"keep_last": 10, "keep_every": 0, "coalesce": False}  # sets compared
 json.dump(c, open(sys.argv[2], "w"), indent=1)
 PYEOF
 # Byte for byte, not only as JSON: everything before the timing object (the last key but one).

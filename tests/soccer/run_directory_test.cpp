@@ -19,7 +19,7 @@ using nlohmann::json;
 json sphere(long long generations) {
   json c = json::parse(R"({"seed": 2, "population_size": 10,
     "genome": {"id": "real_vector", "params": {"dimension": 3}}, "problem": {"id": "sphere"},
-    "checkpoint": {"keep_last": 10}})");
+    "checkpoint": {"keep_last": 10, "coalesce": false}})");
   c["stop"] = {{"generations", generations}};
   return resolve_config(c);
 }
