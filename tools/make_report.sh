@@ -19,6 +19,8 @@ if [[ ! -x $B ]]; then
 fi
 "$B" compare --config configs/compare.json --out report --threads "${THREADS:-0}" "$@"
 /usr/bin/python3 tools/plot_report.py report --gnp "$B"
+# Hill-climbing against none at an equal budget, with the stage's tallies.
+/usr/bin/python3 tools/hc_budget.py report --json report/hill_climbing.json
 /usr/bin/python3 tools/readme_results.py report/README.md README.md
 
 # The committed part of report/ must stay small: everything git would keep there.

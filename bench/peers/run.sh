@@ -2,9 +2,12 @@
 # Generation throughput of gnp beside pagmo2's sga and a DEAP loop, on the cheap workload of
 # configs/rastrigin.json (Rastrigin-10, population 100, SBX eta 15 p 0.9, polynomial mutation
 # eta 20, tournament 3; the same settings in pagmo_sga.cpp and deap_ga.py), one thread, medians
-# of 3. gnp runs with its run folder on disk, with the default checkpoint policy (every
-# generation) and with --checkpoint-every 1000; its time is the whole command (start-up and the
-# final checkpoint included), pagmo2's and DEAP's only their loops.
+# of 3. gnp runs with its run folder on disk: with the config's checkpoint policy as shipped
+# (coalesced writes, every 10th generation kept and so always written), the same without the
+# kept history (keep_every 0: coalesced writes only), with --checkpoint-wait
+# (every generation written, the loop waiting for each write) and with --checkpoint-every 1000;
+# its time is the whole command (start-up and the final checkpoint included), pagmo2's and
+# DEAP's only their loops.
 #
 # Installs libpagmo-dev and python3-deap from Debian when they are missing (scripts/deps.sh
 # peers). Writes bench/results/peers.json.
@@ -25,14 +28,22 @@ g++ -O2 -std=c++17 bench/peers/pagmo_sga.cpp -o "$out/pagmo_sga" -lpagmo -lboost
 work=$(mktemp -d "${TMPDIR:-/tmp}/gnp-peers.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-gnp_run() {  # label generations extra-args...
-  local label=$1 generations=$2
-  shift 2
+# The same GA with no keep_every history: only the coalesced newest checkpoints.
+/usr/bin/python3 - configs/rastrigin.json >"$work/rastrigin-keep0.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+c["checkpoint"]["keep_every"] = 0
+print(json.dumps(c))
+PY
+
+gnp_run() {  # label generations config extra-args...
+  local label=$1 generations=$2 config=$3
+  shift 3
   local dir=$work/$label
   rm -rf "$dir"
   local t0 t1
   t0=$(date +%s%N)
-  "$gnp" run --config configs/rastrigin.json --generations "$generations" --threads 1 --quiet \
+  "$gnp" run --config "$config" --generations "$generations" --threads 1 --quiet \
     --out "$dir" "$@"
   t1=$(date +%s%N)
   local evaluations
@@ -42,8 +53,10 @@ gnp_run() {  # label generations extra-args...
 
 {
   for rep in 1 2 3; do
-    echo "gnp_every_1 $(gnp_run every1 3000)"
-    echo "gnp_every_1000 $(gnp_run every1000 30000 --checkpoint-every 1000)"
+    echo "gnp_default $(gnp_run default 30000 configs/rastrigin.json)"
+    echo "gnp_keep_every_0 $(gnp_run keep0 30000 "$work/rastrigin-keep0.json")"
+    echo "gnp_wait_every_1 $(gnp_run wait1 3000 configs/rastrigin.json --checkpoint-wait)"
+    echo "gnp_every_1000 $(gnp_run every1000 30000 configs/rastrigin.json --checkpoint-every 1000)"
     echo "pagmo2_sga $("$out/pagmo_sga" 30000 "$rep")"
     echo "deap $(/usr/bin/python3 bench/peers/deap_ga.py 300 "$rep")"
   done
@@ -72,10 +85,9 @@ for name, runs in rows.items():
                             "runs": runs}
 rate = {k: v["evaluations_per_second"] for k, v in result["rows"].items()}
 result["ratios"] = {
-    "gnp_every_1 / pagmo2_sga": rate["gnp_every_1"] / rate["pagmo2_sga"],
-    "gnp_every_1000 / pagmo2_sga": rate["gnp_every_1000"] / rate["pagmo2_sga"],
-    "gnp_every_1 / deap": rate["gnp_every_1"] / rate["deap"],
-    "gnp_every_1000 / deap": rate["gnp_every_1000"] / rate["deap"],
+    f"{g} / {peer}": rate[g] / rate[peer]
+    for g in ("gnp_default", "gnp_keep_every_0", "gnp_wait_every_1", "gnp_every_1000")
+    for peer in ("pagmo2_sga", "deap")
 }
 json.dump(result, open(sys.argv[2], "w"), indent=2)
 for k, v in rate.items():

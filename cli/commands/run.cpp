@@ -31,6 +31,7 @@ struct run_options {
   std::optional<long long> max_evaluations;
   std::string checkpoint_format;
   std::optional<long long> checkpoint_every;
+  bool checkpoint_wait = false;
   std::optional<long long> islands;
   bool quiet = false;
 };
@@ -97,6 +98,7 @@ int run(const run_options& o) {
   if (!o.checkpoint_format.empty())
     override_field(raw, "checkpoint", "format", o.checkpoint_format, where);
   if (o.checkpoint_every) override_field(raw, "checkpoint", "every", *o.checkpoint_every, where);
+  if (o.checkpoint_wait) override_field(raw, "checkpoint", "coalesce", false, where);
   if (o.islands) {
     if (*o.islands < 1)
       throw input_error("--islands", "must be >= 1, got " + std::to_string(*o.islands));
@@ -261,6 +263,9 @@ int resume(const resume_options& o) {
                  app.add_option("--checkpoint-every", o->checkpoint_every,
                                 "write the checkpoint of every N-th generation and the last "
                                 "(overrides checkpoint.every)");
+                 app.add_flag("--checkpoint-wait", o->checkpoint_wait,
+                              "write every due checkpoint, waiting for the previous write "
+                              "(sets checkpoint.coalesce to false)");
                  app.add_option("--islands", o->islands,
                                 "island model with K islands in this process (sets "
                                 "islands.count); under mpirun, one island per rank");
