@@ -182,15 +182,11 @@ nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
   std::string bytes;
   const std::string format = file.extension() == ".cbor" ? "cbor" : "json";
   try {
+    // The bytes too: the checksum is over them.
     bytes = read_text_file(file);
-    doc = format == "cbor" ? nlohmann::json::from_cbor(bytes)
-                           : nlohmann::json::parse(bytes, nullptr, true, true);
+    doc = parse_document(bytes, file);
   } catch (const input_error& e) {
     throw corrupt_checkpoint(e.detail());
-  } catch (const nlohmann::json::exception& e) {
-    throw corrupt_checkpoint(
-        std::string(format == "cbor" ? "not valid CBOR: " : "not valid JSON: ") +
-        json_error_text(e));
   }
   if (!doc.is_object()) throw corrupt_checkpoint("not a JSON object");
   const std::string where = file.string();

@@ -37,8 +37,9 @@ std::string json_error_text(const nlohmann::json::exception& e) {
   return text;
 }
 
-nlohmann::json read_json_file(const std::filesystem::path& file) {
-  const std::string text = read_text_file(file);
+namespace {
+
+nlohmann::json parse_json_text(const std::string& text, const std::filesystem::path& file) {
   try {
     return nlohmann::json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::exception& e) {
@@ -47,14 +48,23 @@ nlohmann::json read_json_file(const std::filesystem::path& file) {
   }
 }
 
-nlohmann::json read_document(const std::filesystem::path& file) {
-  if (file.extension() != ".cbor") return read_json_file(file);
-  const std::string bytes = read_text_file(file);
+}  // namespace
+
+nlohmann::json read_json_file(const std::filesystem::path& file) {
+  return parse_json_text(read_text_file(file), file);
+}
+
+nlohmann::json parse_document(const std::string& bytes, const std::filesystem::path& file) {
+  if (file.extension() != ".cbor") return parse_json_text(bytes, file);
   try {
     return nlohmann::json::from_cbor(bytes);
   } catch (const nlohmann::json::exception& e) {
     throw input_error(file.string(), "not valid CBOR: " + json_error_text(e));
   }
+}
+
+nlohmann::json read_document(const std::filesystem::path& file) {
+  return parse_document(read_text_file(file), file);
 }
 
 namespace {
@@ -90,6 +100,7 @@ namespace {
 void write_file_atomic(const std::filesystem::path& file, const std::string& content) {
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
   const std::filesystem::path tmp = dir / ("." + file.filename().string() + ".tmp");
+  // is_atomic_write_temporary recognises this name.
   {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) io_failure("cannot create", tmp);
@@ -112,6 +123,10 @@ void write_file_atomic(const std::filesystem::path& file, const std::string& con
     io_failure("cannot rename to", file);
   }
   fsync_path(dir, O_RDONLY | O_DIRECTORY);
+}
+
+bool is_atomic_write_temporary(const std::string& file_name) {
+  return file_name.size() > 5 && file_name.front() == '.' && file_name.ends_with(".tmp");
 }
 
 void sync_file(const std::filesystem::path& file) {

@@ -26,9 +26,15 @@ nlohmann::json read_json_file(const std::filesystem::path& file);
 
 /// Parses a JSON or CBOR file by extension (.cbor is binary); errors as `read_json_file`.
 nlohmann::json read_document(const std::filesystem::path& file);
+/// Parses `bytes`, the content of `file`, as `read_document` parses the file (for a caller that
+/// also needs the bytes themselves).
+nlohmann::json parse_document(const std::string& bytes, const std::filesystem::path& file);
 
 /// Writes `content` to `file` atomically; throws std::runtime_error on an I/O failure.
 void write_file_atomic(const std::filesystem::path& file, const std::string& content);
+/// True for the name of the temporary file `write_file_atomic` writes before its rename
+/// (".NAME.tmp"): one a failed write left behind is nobody's.
+bool is_atomic_write_temporary(const std::string& file_name);
 
 /// Flushes `file` (which exists) to the disk; throws std::runtime_error on an I/O failure.
 void sync_file(const std::filesystem::path& file);

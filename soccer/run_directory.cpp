@@ -78,9 +78,7 @@ void remove_leftover_temporaries(const fs::path& dir) {
   for (const fs::path& d : {dir, dir / "checkpoints"}) {
     std::error_code ec;
     for (fs::directory_iterator it(d, ec), end; !ec && it != end; it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (name.size() > 5 && name.front() == '.' && name.ends_with(".tmp") &&
-          it->is_regular_file(ec))
+      if (is_atomic_write_temporary(it->path().filename().string()) && it->is_regular_file(ec))
         fs::remove(it->path(), ec);
     }
   }

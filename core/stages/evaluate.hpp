@@ -3,7 +3,6 @@
 // them when the problem's fitness depends on the generation, or with `all: true`). What each
 // evaluation used (`evaluation::used`) is left in `engine_state::used` for the stages after it.
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,7 +22,11 @@ class evaluate_stage final : public stage<G> {
       if (all || !s.pop[i].evaluated) todo.push_back(i);
     // Results go to a separate buffer first: a failure leaves the population untouched.
     std::vector<individual<G>> results(todo.size());
-    std::vector<std::vector<std::uint32_t>> used(todo.size());
+    // Records of this generation only; kept vectors keep their capacity, so a problem that
+    // reports nothing costs no allocation here.
+    s.used.resize(s.pop.size());
+    for (auto& u : s.used)
+      u.clear();
     try {
       s.executor->for_each(todo.size(), [&](std::size_t k) {
         individual<G> ind = s.pop[todo[k]];
@@ -34,7 +37,7 @@ class evaluate_stage final : public stage<G> {
         ind.evaluated = true;
         ++ind.evaluations;
         results[k] = std::move(ind);
-        used[k] = std::move(e.used);
+        s.used[todo[k]] = std::move(e.used);
       });
     } catch (const slot_failure& f) {
       const auto& ind = s.pop[todo[f.slot()]];
@@ -42,11 +45,8 @@ class evaluate_stage final : public stage<G> {
                                std::to_string(todo[f.slot()]) + " (id " + std::to_string(ind.id) +
                                ") in generation " + std::to_string(s.generation) + ": " + f.what());
     }
-    s.used.assign(s.pop.size(), {});
-    for (std::size_t k = 0; k < todo.size(); ++k) {
+    for (std::size_t k = 0; k < todo.size(); ++k)
       s.pop[todo[k]] = std::move(results[k]);
-      s.used[todo[k]] = std::move(used[k]);
-    }
     s.evaluations += todo.size();
     // When fitness changes every generation, the best so far is the best of the latest
     // evaluation: an old lucky score on easier episodes must not stick.

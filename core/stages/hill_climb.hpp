@@ -46,6 +46,7 @@ class hill_climb_stage final : public stage<G> {
     const std::size_t k = std::min(m_top_k, s.pop.size());
     std::vector<individual<G>> improved(k);
     std::vector<std::uint64_t> changed(k, 0), accepted(k, 0);
+    std::vector<std::vector<std::uint32_t>> improved_used(m_used_genes ? k : 0);
     static const std::vector<std::uint32_t> no_record;
     s.executor->for_each(k, [&](std::size_t j) {
       const std::size_t slot = order[j];
@@ -72,9 +73,12 @@ class hill_climb_stage final : public stage<G> {
         }
       }
       improved[j] = std::move(current);
+      if (m_used_genes && slot < s.used.size()) improved_used[j] = std::move(current_used);
     });
     for (std::size_t j = 0; j < k; ++j) {
       s.pop[order[j]] = std::move(improved[j]);
+      // The record names what the individual now in the slot executed.
+      if (m_used_genes && order[j] < s.used.size()) s.used[order[j]] = std::move(improved_used[j]);
       s.counters["hill_climb.changed"] += changed[j];
       s.counters["hill_climb.accepted"] += accepted[j];
     }
