@@ -52,8 +52,20 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
 
 void write_checkpoint_file(const std::filesystem::path& dir, std::uint64_t generation,
                            const std::string& bytes, const checkpoint_policy& policy) {
+  write_checkpoint_files(dir, {{generation, &bytes}}, policy);
+}
+
+void write_checkpoint_files(const std::filesystem::path& dir,
+                            const std::vector<std::pair<std::uint64_t, const std::string*>>& files,
+                            const checkpoint_policy& policy) {
+  if (files.empty()) return;
   std::filesystem::create_directories(dir);
-  write_file_atomic(dir / checkpoint_file_name(generation, policy.format), bytes);
+  std::vector<std::pair<std::string, const std::string*>> named;
+  named.reserve(files.size());
+  for (const auto& [gen, bytes] : files)
+    named.emplace_back(checkpoint_file_name(gen, policy.format), bytes);
+  write_files_atomic(dir, named);
+  const std::uint64_t generation = files.back().first;
   // Retention runs only after the new file is safely in place, so the folder always holds a
   // valid checkpoint.
   const auto all = list_checkpoints(dir);

@@ -94,6 +94,12 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_checkpoints(
 void write_checkpoint_file(const std::filesystem::path& dir, std::uint64_t generation,
                            const std::string& bytes, const checkpoint_policy& policy);
 
+/// Writes several encoded checkpoints, (generation, bytes) in ascending generations, with one
+/// durability barrier (`write_files_atomic`), then applies the retention policy once.
+void write_checkpoint_files(const std::filesystem::path& dir,
+                            const std::vector<std::pair<std::uint64_t, const std::string*>>& files,
+                            const checkpoint_policy& policy);
+
 /// Encodes `doc` in `policy.format` and writes it with `write_checkpoint_file`.
 void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
                                const nlohmann::json& doc, const checkpoint_policy& policy);
@@ -171,11 +177,20 @@ void write_json(json_writer& w, const individual<G>& ind) {
   w.end_object();
 }
 
+/// The `dump()` of the parts of a checkpoint that stay the same through a run (the config and
+/// the problem's state, which for trained nodes is megabytes of tables): a writer that keeps
+/// them writes them without building their text again for every checkpoint.
+struct checkpoint_constants {
+  std::string config;
+  std::string problem_state;
+};
+
 /// Appends `make_checkpoint(s, resume_stage, timing).dump()` to `out`, written directly (the keys
-/// in sorted order).
+/// in sorted order). With `constants` (those of `s`), their text is copied instead of dumped.
 template <Genome G>
 void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
-                            const nlohmann::json& timing) {
+                            const nlohmann::json& timing,
+                            const checkpoint_constants* constants = nullptr) {
   json_writer w(out);
   w.begin_object();
   w.key("best");
@@ -184,7 +199,10 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   else
     w.null();
   w.key("config");
-  w.document(s.config);
+  if (constants != nullptr)
+    w.raw(constants->config);
+  else
+    w.document(s.config);
   w.key("config_sha256");
   w.string(s.config_hash);
   w.key(checkpoint_checksum_key);
@@ -217,7 +235,10 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
     write_json(w, ind);
   w.end_array();
   w.key("problem_state");
-  w.document(s.problem_state);
+  if (constants != nullptr)
+    w.raw(constants->problem_state);
+  else
+    w.document(s.problem_state);
   w.key("resume_stage");
   w.number(resume_stage);
   w.key("seed");
@@ -236,14 +257,15 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
 /// reuses one buffer does not allocate and fault in megabytes of fresh memory every generation.
 template <Genome G>
 void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
-                       const nlohmann::json& timing, const std::string& format) {
+                       const nlohmann::json& timing, const std::string& format,
+                       const checkpoint_constants* constants = nullptr) {
   out.clear();
   if (format == "cbor") {
     const std::vector<std::uint8_t> bytes =
         nlohmann::json::to_cbor(make_checkpoint(s, resume_stage, timing));
     out.assign(bytes.begin(), bytes.end());
   } else {
-    append_checkpoint_text(out, s, resume_stage, timing);
+    append_checkpoint_text(out, s, resume_stage, timing, constants);
     out += '\n';
   }
   seal_checkpoint(out, format);

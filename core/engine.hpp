@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/checkpoint.hpp"
+#include "core/file_appender.hpp"
 #include "core/progress.hpp"
 #include "core/signals.hpp"
 #include "core/stage.hpp"
@@ -90,6 +91,7 @@ class engine {
       write_file_atomic(settings.dir / "stats.csv", stats_csv_header());
       write_file_atomic(settings.dir / "timing.csv", timing_header());
     }
+    open_appenders();
     return loop(0);
   }
 
@@ -111,7 +113,11 @@ class engine {
       if (!std::filesystem::exists(settings.dir / "timing.csv"))
         write_file_atomic(settings.dir / "timing.csv", timing_header());
     }
-    if (auto done = should_stop(false)) return *done;
+    open_appenders();
+    if (auto done = should_stop(false)) {
+      close_appenders();
+      return *done;
+    }
     return loop(start);
   }
 
@@ -121,11 +127,44 @@ class engine {
     m_state.settings = &m_settings;
     m_state.executor = &executor;
     m_state.started = std::chrono::steady_clock::now();
-    const nlohmann::json& stop = stop_config();
-    m_progress.emplace("generation", stop.at("generations").get<std::uint64_t>(), settings.quiet);
+    // The stop criteria are read once: the loop asks them every generation.
+    const nlohmann::json& stop = m_state.config.at("stop");
+    m_stop.generations = stop.at("generations").get<std::uint64_t>();
+    m_stop.max_evaluations = stop.at("max_evaluations").get<std::uint64_t>();
+    m_stop.target_fitness.reset();
+    if (!stop.at("target_fitness").is_null())
+      m_stop.target_fitness = stop.at("target_fitness").get<double>();
+    m_stop.max_seconds = stop.at("max_seconds").get<double>();
+    // One timing slot per distinct stage id (a pipeline may name an id twice: its times add).
+    m_state.stage_seconds.clear();
+    m_slot_of_stage.clear();
+    for (const auto& id : m_parts.stage_ids) {
+      std::size_t slot = 0;
+      while (slot < m_state.stage_seconds.size() && m_state.stage_seconds[slot].first != id)
+        ++slot;
+      if (slot == m_state.stage_seconds.size()) m_state.stage_seconds.emplace_back(id, 0.0);
+      m_slot_of_stage.push_back(slot);
+    }
+    m_progress.emplace("generation", m_stop.generations, settings.quiet);
   }
 
-  const nlohmann::json& stop_config() const { return m_state.config.at("stop"); }
+  void open_appenders() {
+    if (m_settings.dir.empty()) return;
+    m_stats_out = file_appender(m_settings.dir / "stats.csv");
+    m_timing_out = file_appender(m_settings.dir / "timing.csv");
+    m_state.stats_out = &m_stats_out;
+  }
+
+  /// Flushes both files; rethrows a write failure unless `quietly`.
+  void close_appenders(bool quietly = false) {
+    m_state.stats_out = nullptr;
+    try {
+      m_stats_out.close();
+      m_timing_out.close();
+    } catch (...) {
+      if (!quietly) throw;
+    }
+  }
 
   std::string timing_header() const {
     std::string h = "generation";
@@ -135,21 +174,27 @@ class engine {
   }
 
   void write_timing_row() {
-    if (m_settings.dir.empty()) return;
-    std::ofstream out(m_settings.dir / "timing.csv", std::ios::app);
-    out << m_state.generation;
+    if (!m_timing_out.is_open()) return;
+    std::string& out = m_timing_out.buffer();
+    char number[32];
+    auto add = [&](double t) {
+      // %g: the text an ostream gives a double by default, as the file always had.
+      const int n = std::snprintf(number, sizeof number, ",%g", t);
+      out.append(number, static_cast<std::size_t>(n));
+    };
+    out += std::to_string(m_state.generation);
     double total = 0;
-    for (const auto& id : m_parts.stage_ids) {
-      const auto it = m_state.stage_seconds.find(id);
-      const double t = it == m_state.stage_seconds.end() ? 0.0 : it->second;
+    for (const std::size_t slot : m_slot_of_stage) {
+      const double t = m_state.stage_seconds[slot].second;
       total += t;
-      out << "," << t;
+      add(t);
     }
-    out << "," << total << "\n";
+    add(total);
+    out += '\n';
+    m_timing_out.appended();
   }
 
   std::optional<stop_reason> should_stop(bool check_signal) const {
-    const nlohmann::json& stop = stop_config();
     stop_vote v;
     v.generation = m_state.generation;
     v.evaluations = m_state.evaluations;
@@ -159,15 +204,13 @@ class engine {
     v.signal = check_signal ? stop_signal() : 0;
     if (m_coordinator) v = m_coordinator(v);
     if (v.signal != 0) return stop_reason{"signal " + std::to_string(v.signal), v.signal};
-    if (v.generation + 1 >= stop.at("generations").get<std::uint64_t>())
-      return stop_reason{"generation limit"};
-    const auto budget = stop.at("max_evaluations").get<std::uint64_t>();
-    if (budget > 0 && v.evaluations >= budget) return stop_reason{"evaluation budget"};
-    if (!stop.at("target_fitness").is_null() && !std::isnan(v.best) &&
-        v.best >= stop.at("target_fitness").get<double>())
+    if (v.generation + 1 >= m_stop.generations) return stop_reason{"generation limit"};
+    if (m_stop.max_evaluations > 0 && v.evaluations >= m_stop.max_evaluations)
+      return stop_reason{"evaluation budget"};
+    if (m_stop.target_fitness && !std::isnan(v.best) && v.best >= *m_stop.target_fitness)
       return stop_reason{"target fitness"};
-    const double max_seconds = stop.at("max_seconds").get<double>();
-    if (max_seconds > 0 && v.elapsed_seconds >= max_seconds) return stop_reason{"wall time"};
+    if (m_stop.max_seconds > 0 && v.elapsed_seconds >= m_stop.max_seconds)
+      return stop_reason{"wall time"};
     return std::nullopt;
   }
 
@@ -180,12 +223,22 @@ class engine {
   }
 
   stop_reason loop(std::size_t start) {
+    try {
+      return run_stages(start);
+    } catch (...) {
+      // The rows of the generations that ran stay readable beside the error.
+      close_appenders(true);
+      throw;
+    }
+  }
+
+  stop_reason run_stages(std::size_t start) {
     std::size_t i = start;
     for (;;) {
       for (; i < m_parts.stages.size(); ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         m_parts.stages[i]->run(m_state);
-        m_state.stage_seconds[m_parts.stage_ids[i]] +=
+        m_state.stage_seconds[m_slot_of_stage[i]].second +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (i == m_parts.checkpoint_index) {
           report_progress();
@@ -193,19 +246,33 @@ class engine {
             for (auto& st : m_parts.stages)
               st->finish();
             write_timing_row();
+            close_appenders();
             if (m_progress) m_progress->finish();
             return *reason;
           }
         }
       }
       write_timing_row();
-      m_state.stage_seconds.clear();
+      for (auto& entry : m_state.stage_seconds)
+        entry.second = 0.0;
       ++m_state.generation;
       i = 0;
     }
   }
 
+  struct stop_criteria {
+    std::uint64_t generations = 0;
+    std::uint64_t max_evaluations = 0;
+    std::optional<double> target_fitness;
+    double max_seconds = 0;
+  };
+
   parts m_parts;
+  // Declared before the state, whose pointer to the stats appender must not outlive it.
+  file_appender m_stats_out;
+  file_appender m_timing_out;
+  std::vector<std::size_t> m_slot_of_stage;  ///< stage index -> its stage_seconds entry
+  stop_criteria m_stop;
   engine_state<G> m_state;
   run_settings m_settings;
   std::optional<progress_line> m_progress;

@@ -125,6 +125,72 @@ void write_file_atomic(const std::filesystem::path& file, const std::string& con
   fsync_path(dir, O_RDONLY | O_DIRECTORY);
 }
 
+void write_files_atomic(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, const std::string*>>& files) {
+  if (files.empty()) return;
+  if (files.size() == 1) {
+    write_file_atomic(dir / files.front().first, *files.front().second);
+    return;
+  }
+  std::vector<std::filesystem::path> tmps;
+  tmps.reserve(files.size());
+  auto remove_all = [&] {
+    for (const auto& t : tmps)
+      ::unlink(t.c_str());
+  };
+  for (const auto& [name, content] : files) {
+    const std::filesystem::path tmp = dir / ("." + name + ".tmp");
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      const int err = errno;
+      remove_all();
+      errno = err;
+      io_failure("cannot create", tmp);
+    }
+    tmps.push_back(tmp);
+    std::size_t done = 0;
+    while (done < content->size()) {
+      const ssize_t n = ::write(fd, content->data() + done, content->size() - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        const int err = errno;
+        ::close(fd);
+        remove_all();
+        errno = err;
+        io_failure("cannot write", tmp);
+      }
+      done += static_cast<std::size_t>(n);
+    }
+    ::close(fd);
+  }
+  // One barrier for the whole batch: a sync per file would make each checkpoint of a fast run
+  // wait for its own journal commit, and the writer could not keep up with the loop.
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd < 0 || ::syncfs(dfd) != 0) {
+    const int err = errno;
+    if (dfd >= 0) ::close(dfd);
+    remove_all();
+    errno = err;
+    io_failure("cannot sync the file system of", dir);
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::filesystem::path file = dir / files[k].first;
+    if (std::rename(tmps[k].c_str(), file.c_str()) != 0) {
+      const int err = errno;
+      ::close(dfd);
+      for (std::size_t j = k; j < tmps.size(); ++j)
+        ::unlink(tmps[j].c_str());
+      errno = err;
+      io_failure("cannot rename to", file);
+    }
+  }
+  if (::fsync(dfd) != 0) {
+    ::close(dfd);
+    io_failure("cannot fsync", dir);
+  }
+  ::close(dfd);
+}
+
 bool is_atomic_write_temporary(const std::string& file_name) {
   return file_name.size() > 5 && file_name.front() == '.' && file_name.ends_with(".tmp");
 }
@@ -205,11 +271,21 @@ void json_writer::document(const nlohmann::json& j) {
 }
 
 std::string format_double(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::array<char, 64> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x);
-  return std::string(buf.data(), res.ptr);
+  std::string out;
+  append_double(out, x);
+  return out;
+}
+
+void append_double(std::string& out, double x) {
+  if (std::isnan(x)) {
+    out += "nan";
+  } else if (std::isinf(x)) {
+    out += x > 0 ? "inf" : "-inf";
+  } else {
+    std::array<char, 64> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x);
+    out.append(buf.data(), res.ptr);
+  }
 }
 
 }  // namespace gnp

@@ -12,6 +12,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -32,6 +34,14 @@ nlohmann::json parse_document(const std::string& bytes, const std::filesystem::p
 
 /// Writes `content` to `file` atomically; throws std::runtime_error on an I/O failure.
 void write_file_atomic(const std::filesystem::path& file, const std::string& content);
+/// Writes each (name, content) into `dir` atomically, as `write_file_atomic` does, with one
+/// durability barrier for all of them: every temporary file is written, then the file system
+/// holding them is synced once (syncfs), then each is renamed into place and the directory is
+/// synced. So a file that exists after a crash is complete, as with single writes, and a batch
+/// costs about one sync instead of one per file. Throws std::runtime_error on an I/O failure,
+/// leaving no temporary behind.
+void write_files_atomic(const std::filesystem::path& dir,
+                        const std::vector<std::pair<std::string, const std::string*>>& files);
 /// True for the name of the temporary file `write_file_atomic` writes before its rename
 /// (".NAME.tmp"): one a failed write left behind is nobody's.
 bool is_atomic_write_temporary(const std::string& file_name);
@@ -76,6 +86,11 @@ class json_writer {
   void null();
   /// A whole document, written as nlohmann writes it (for the small, irregular parts).
   void document(const nlohmann::json& j);
+  /// A value already written as text (a document's `dump()` kept from an earlier call).
+  void raw(std::string_view text) {
+    separate();
+    m_out.append(text);
+  }
 
  private:
   void separate() {
@@ -118,5 +133,7 @@ void write_value(json_writer& w, const T& x) {
 /// Shortest decimal text that parses back to the same double ("nan", "inf", "-inf" for the
 /// non-finite ones), for CSV files that must compare byte for byte.
 std::string format_double(double x);
+/// Appends `format_double(x)` to `out`.
+void append_double(std::string& out, double x);
 
 }  // namespace gnp

@@ -22,6 +22,14 @@ class crossover {
   virtual ~crossover() = default;
   /// Two children of parents `a` and `b`.
   virtual std::pair<G, G> apply(const G& a, const G& b, rng& r) const = 0;
+  /// The same children, written over `c1` and `c2` (neither aliases a parent). The vary stage
+  /// passes the genomes of a population it recycles, so an operator that assigns in place
+  /// reuses their memory instead of allocating two genomes per pair.
+  virtual void apply_into(const G& a, const G& b, G& c1, G& c2, rng& r) const {
+    auto children = apply(a, b, r);
+    c1 = std::move(children.first);
+    c2 = std::move(children.second);
+  }
 };
 
 template <Genome G>

@@ -45,6 +45,21 @@ class parallel_executor {
   /// Calls f(i) for i in [0, n), in parallel; throws `slot_failure` for the lowest failing i.
   template <class F>
   void for_each(std::size_t n, F&& f) {
+    // One thread: the slots in order on the caller's thread. The first failure is the lowest
+    // slot's, as in the parallel loop, and neither the arena's hand-over nor the error slots
+    // cost anything per generation.
+    if (m_threads == 1 || n <= 1) {
+      for (std::size_t i = 0; i < n; ++i) {
+        try {
+          f(i);
+        } catch (const std::exception& e) {
+          throw slot_failure(i, e.what());
+        } catch (...) {
+          throw slot_failure(i, "unknown exception");
+        }
+      }
+      return;
+    }
     std::vector<std::exception_ptr> errors(n);
 #if defined(__SANITIZE_THREAD__)
     std::atomic<std::size_t> next{0};

@@ -52,6 +52,12 @@ class problem {
   virtual ~problem() = default;
 
   virtual evaluation evaluate(G& genome, const eval_context& ctx) const = 0;
+  /// The same as `evaluate`, into `out`, every field of which it overwrites. The evaluate stage
+  /// keeps one `out` per slot from one generation to the next, so a problem that writes its
+  /// vectors in place (keeping their capacity) costs no allocation per individual.
+  virtual void evaluate_into(G& genome, const eval_context& ctx, evaluation& out) const {
+    out = evaluate(genome, ctx);
+  }
 
   /// Names of the entries of `evaluation::objectives`, for reports.
   virtual std::vector<std::string> objective_names() const { return {}; }

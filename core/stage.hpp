@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_appender.hpp"
 #include "core/individual.hpp"
 #include "core/parallel.hpp"
 #include "core/population.hpp"
@@ -74,8 +75,12 @@ struct engine_state {
   /// it must follow `evaluate` with no checkpoint between them (the experiment checks this).
   std::vector<std::vector<std::uint32_t>> used;
 
-  // Timing of the current generation, seconds per stage id; never part of the results.
-  std::map<std::string, double> stage_seconds;
+  // Timing of the current generation, seconds per stage id (each id once, in pipeline order);
+  // never part of the results.
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  /// RUN/stats.csv, open for appending while an engine runs; null otherwise (the log stage then
+  /// opens the file for its row).
+  file_appender* stats_out = nullptr;
 
   /// Remembers `ind` as the best so far if it is fitter (ties keep the earlier one).
   void offer_best(const individual<G>& ind) {

@@ -1,6 +1,7 @@
 #include "core/statistics.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,6 +11,10 @@
 namespace gnp {
 
 generation_stats summarize_values(std::vector<double> values) {
+  return summarize_values_in_place(values);
+}
+
+generation_stats summarize_values_in_place(std::vector<double>& values) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }),
                values.end());
   generation_stats s;
@@ -45,12 +50,35 @@ std::string stats_csv_header() {
          "mean\n";
 }
 
+namespace {
+void append_integer(std::string& out, std::uint64_t v) {
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+}  // namespace
+
+void append_stats_csv_row(std::string& out, const generation_stats& s) {
+  append_integer(out, s.generation);
+  out += ',';
+  append_integer(out, s.evaluations);
+  for (const double v : {s.best, s.mean, s.median, s.worst, s.stddev}) {
+    out += ',';
+    append_double(out, v);
+  }
+  out += ',';
+  append_integer(out, s.unique_genomes);
+  out += ',';
+  append_double(out, s.best_so_far);
+  out += ',';
+  append_double(out, s.top3_mean);
+  out += '\n';
+}
+
 std::string stats_csv_row(const generation_stats& s) {
-  return std::to_string(s.generation) + "," + std::to_string(s.evaluations) + "," +
-         format_double(s.best) + "," + format_double(s.mean) + "," + format_double(s.median) + "," +
-         format_double(s.worst) + "," + format_double(s.stddev) + "," +
-         std::to_string(s.unique_genomes) + "," + format_double(s.best_so_far) + "," +
-         format_double(s.top3_mean) + "\n";
+  std::string row;
+  append_stats_csv_row(row, s);
+  return row;
 }
 
 namespace {

@@ -22,19 +22,35 @@ struct generation_stats {
   double top3_mean = 0;  ///< mean fitness of the three fittest (all of them when fewer)
 };
 
+/// Buffers `summarize` works in; a caller that keeps one allocates nothing per generation.
+struct summary_scratch {
+  std::vector<double> values;
+  std::vector<std::uint64_t> hashes;
+};
+
 /// Summary of the evaluated population (NaN fitness values are left out of the moments).
 template <Genome G>
 generation_stats summarize(const population<G>& pop, std::uint64_t generation,
-                           std::uint64_t evaluations, double best_so_far);
+                           std::uint64_t evaluations, double best_so_far, summary_scratch& scratch);
+template <Genome G>
+generation_stats summarize(const population<G>& pop, std::uint64_t generation,
+                           std::uint64_t evaluations, double best_so_far) {
+  summary_scratch scratch;
+  return summarize(pop, generation, evaluations, best_so_far, scratch);
+}
 
 std::string stats_csv_header();
 std::string stats_csv_row(const generation_stats& s);
+/// Appends `stats_csv_row(s)` to `out` (no temporary strings).
+void append_stats_csv_row(std::string& out, const generation_stats& s);
 
 void to_json(nlohmann::json& j, const generation_stats& s);
 void from_json(const nlohmann::json& j, generation_stats& s);
 
 /// Moments of a sample in a fixed summation order (deterministic).
 generation_stats summarize_values(std::vector<double> values);
+/// The same, reordering (and dropping the NaN values of) `values` in place.
+generation_stats summarize_values_in_place(std::vector<double>& values);
 
 /// The mean of a sample with its two-sided confidence interval from Student's t distribution:
 /// mean +- t(1 - (1 - level) / 2, n - 1) * sd / sqrt(n), sd the sample standard deviation.
@@ -59,15 +75,17 @@ double student_t_quantile(double p, double dof);
 
 template <Genome G>
 generation_stats summarize(const population<G>& pop, std::uint64_t generation,
-                           std::uint64_t evaluations, double best_so_far) {
-  std::vector<double> values;
-  std::vector<std::uint64_t> hashes;
-  values.reserve(pop.size());
+                           std::uint64_t evaluations, double best_so_far,
+                           summary_scratch& scratch) {
+  std::vector<double>& values = scratch.values;
+  std::vector<std::uint64_t>& hashes = scratch.hashes;
+  values.clear();
+  hashes.clear();
   for (const auto& ind : pop) {
     values.push_back(ind.fitness);
     hashes.push_back(genome_hash(ind.genome));
   }
-  generation_stats s = summarize_values(std::move(values));
+  generation_stats s = summarize_values_in_place(values);
   std::sort(hashes.begin(), hashes.end());
   s.unique_genomes =
       static_cast<std::uint64_t>(std::unique(hashes.begin(), hashes.end()) - hashes.begin());

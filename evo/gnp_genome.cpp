@@ -20,11 +20,6 @@ const char* to_string(node_type t) noexcept {
 
 namespace {
 
-std::uint64_t hash_double(double v, std::uint64_t h) noexcept {
-  if (v == 0.0) v = 0.0;
-  return fnv1a(&v, sizeof v, h);
-}
-
 std::string node_path(std::size_t i) {
   return join_path("nodes", i);
 }
@@ -35,27 +30,19 @@ std::string sub_path(std::size_t i, std::size_t s) {
 }  // namespace
 
 std::uint64_t genome_hash(const gnp_genome& g) noexcept {
-  std::uint64_t h = fnv1a(nullptr, 0);
-  const std::uint64_t n = g.nodes.size();
-  h = fnv1a(&n, sizeof n, h);
+  word_hash h;
+  h.add(g.nodes.size());
   for (const auto& node : g.nodes) {
-    const auto type = static_cast<std::uint8_t>(node.type);
-    h = fnv1a(&type, sizeof type, h);
-    h = fnv1a(&node.time_delay, sizeof node.time_delay, h);
-    const std::uint64_t subs = node.subs.size();
-    h = fnv1a(&subs, sizeof subs, h);
+    h.add((static_cast<std::uint64_t>(node.type) << 32) | node.time_delay);
+    h.add(node.subs.size());
     for (const auto& s : node.subs) {
-      const std::uint64_t len = s.function.size();
-      h = fnv1a(&len, sizeof len, h);
-      h = fnv1a(s.function.data(), s.function.size(), h);
-      h = hash_double(s.param, h);
-      h = hash_double(s.q, h);
-      const std::uint64_t c = s.connections.size();
-      h = fnv1a(&c, sizeof c, h);
-      h = fnv1a(s.connections.data(), s.connections.size() * sizeof(std::uint32_t), h);
+      h.add_bytes(s.function.data(), s.function.size());
+      h.add_double(s.param);
+      h.add_double(s.q);
+      h.add_bytes(s.connections.data(), s.connections.size() * sizeof(std::uint32_t));
     }
   }
-  return h;
+  return h.value();
 }
 
 void validate_structure(const gnp_genome& g) {

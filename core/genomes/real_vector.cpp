@@ -7,16 +7,25 @@
 namespace gnp {
 
 std::uint64_t genome_hash(const real_vector& g) noexcept {
-  std::uint64_t h = fnv1a(nullptr, 0);
-  for (double v : g.values) {
-    if (v == 0.0) v = 0.0;  // -0.0 and 0.0 are the same gene
-    h = fnv1a(&v, sizeof v, h);
-  }
-  return h;
+  word_hash h;
+  h.add(g.values.size());
+  for (const double v : g.values)
+    h.add_double(v);
+  return h.value();
 }
 
 void to_json(nlohmann::json& j, const real_vector& g) {
   j = {{"values", g.values}};
+}
+
+void write_json(json_writer& w, const real_vector& g) {
+  w.begin_object();
+  w.key("values");
+  w.begin_array();
+  for (const double v : g.values)
+    w.number(v);
+  w.end_array();
+  w.end_object();
 }
 
 void from_json(const nlohmann::json& j, real_vector& g) {

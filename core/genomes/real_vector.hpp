@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/genome.hpp"
+#include "core/json_io.hpp"
 #include "core/schema.hpp"
 
 namespace gnp {
@@ -29,6 +30,8 @@ struct real_vector {
 
 std::uint64_t genome_hash(const real_vector& g) noexcept;
 void to_json(nlohmann::json& j, const real_vector& g);
+/// The bytes of `nlohmann::json(g).dump()`, without the document (checkpoints).
+void write_json(json_writer& w, const real_vector& g);
 void from_json(const nlohmann::json& j, real_vector& g);
 
 class real_vector_space {

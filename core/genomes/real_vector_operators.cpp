@@ -15,8 +15,16 @@ sbx_crossover::sbx_crossover(const real_vector_space& space, double eta, double 
 
 std::pair<real_vector, real_vector> sbx_crossover::apply(const real_vector& a, const real_vector& b,
                                                          rng& r) const {
-  real_vector c1 = a, c2 = b;
-  if (!r.bernoulli(m_probability)) return {c1, c2};
+  std::pair<real_vector, real_vector> children;
+  apply_into(a, b, children.first, children.second, r);
+  return children;
+}
+
+void sbx_crossover::apply_into(const real_vector& a, const real_vector& b, real_vector& c1,
+                               real_vector& c2, rng& r) const {
+  c1.values.assign(a.values.begin(), a.values.end());
+  c2.values.assign(b.values.begin(), b.values.end());
+  if (!r.bernoulli(m_probability)) return;
   const double lo = m_space.lower(), hi = m_space.upper();
   for (std::size_t i = 0; i < a.values.size(); ++i) {
     // Draw every number even for skipped coordinates, so one coordinate's outcome does not
@@ -46,7 +54,6 @@ std::pair<real_vector, real_vector> sbx_crossover::apply(const real_vector& a, c
     c1.values[i] = y1;
     c2.values[i] = y2;
   }
-  return {c1, c2};
 }
 
 blend_crossover::blend_crossover(const real_vector_space& space, double alpha)

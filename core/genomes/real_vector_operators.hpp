@@ -21,6 +21,8 @@ class sbx_crossover final : public crossover<real_vector> {
   sbx_crossover(const real_vector_space& space, double eta, double probability, double per_gene);
   std::pair<real_vector, real_vector> apply(const real_vector& a, const real_vector& b,
                                             rng& r) const override;
+  void apply_into(const real_vector& a, const real_vector& b, real_vector& c1, real_vector& c2,
+                  rng& r) const override;
 
  private:
   const real_vector_space& m_space;

@@ -34,19 +34,31 @@ benchmark_function_problem::benchmark_function_problem(benchmark_function f, std
                                                        int cost_iterations)
     : m_function(f), m_dimension(dimension), m_cost_iterations(cost_iterations) {}
 
-evaluation benchmark_function_problem::evaluate(real_vector& genome, const eval_context&) const {
+evaluation benchmark_function_problem::evaluate(real_vector& genome,
+                                                const eval_context& ctx) const {
+  evaluation e;
+  evaluate_into(genome, ctx, e);
+  return e;
+}
+
+void benchmark_function_problem::evaluate_into(real_vector& genome, const eval_context&,
+                                               evaluation& out) const {
   if (genome.values.size() != m_dimension)
     throw std::runtime_error("genome has " + std::to_string(genome.values.size()) +
                              " coordinates, expected " + std::to_string(m_dimension));
   double value = evaluate_function(m_function, genome.values);
   // Synthetic cost: repeat the evaluation, feeding the result back so it cannot be elided.
-  for (int k = 1; k < m_cost_iterations; ++k) {
+  if (m_cost_iterations > 1) {
     std::vector<double> shifted = genome.values;
-    shifted[0] += value * 1e-300;
-    value = evaluate_function(m_function, shifted);
+    for (int k = 1; k < m_cost_iterations; ++k) {
+      shifted[0] = genome.values[0] + value * 1e-300;
+      value = evaluate_function(m_function, shifted);
+    }
   }
   if (!std::isfinite(value)) throw std::runtime_error("function value is not finite");
-  return {-value, {value}, {}};
+  out.fitness = -value;
+  out.objectives.assign(1, value);
+  out.used.clear();
 }
 
 namespace {

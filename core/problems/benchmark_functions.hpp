@@ -21,6 +21,7 @@ class benchmark_function_problem final : public problem<real_vector> {
  public:
   benchmark_function_problem(benchmark_function f, std::size_t dimension, int cost_iterations);
   evaluation evaluate(real_vector& genome, const eval_context& ctx) const override;
+  void evaluate_into(real_vector& genome, const eval_context& ctx, evaluation& out) const override;
   std::vector<std::string> objective_names() const override { return {"value"}; }
 
  private:

@@ -6,6 +6,8 @@
 // then mutated copies of single parents for the rest. Each offspring draws from its own stream
 // (seed, generation, offspring index), and ids are handed out in population order.
 
+#include <algorithm>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -28,56 +30,71 @@ class vary_stage final : public stage<G> {
       : m_makeup(makeup), m_crossover(std::move(cx)), m_mutation(std::move(mut)) {}
 
   void run(engine_state<G>& s) override {
-    population<G> next;
-    next.reserve(s.population_size);
-    const auto order = ranking(s.pop);
-    for (std::size_t e = 0; e < m_makeup.elites; ++e)
-      next.push_back(s.pop[order[e]]);
+    // The next population is built in the one replaced two generations ago: assigning into its
+    // individuals reuses their genomes' and lists' memory, so a generation allocates nothing
+    // per child once the first two have run.
+    population<G>& next = m_next;
+    next.resize(s.population_size);
+    fittest_first(s.pop, m_makeup.elites, m_order);
+    std::size_t slot = 0;
+    for (; slot < m_makeup.elites; ++slot)
+      next[slot] = s.pop[m_order[slot]];
 
     std::size_t cursor = 0;  // into the parent pool
     auto draw_parent = [&]() -> const individual<G>& {
       return s.pop[s.parents.at(cursor++ % s.parents.size())];
     };
     const std::uint64_t child_generation = s.generation + 1;
-    auto make_child = [&](G genome, std::vector<std::uint64_t> parents) {
-      individual<G> child;
-      child.genome = std::move(genome);
+    // Everything but the genome as a default-constructed child has it.
+    auto renew = [&](individual<G>& child, std::uint64_t a, const std::uint64_t* b) {
+      child.fitness = std::numeric_limits<double>::quiet_NaN();
+      child.objectives.clear();
       child.id = s.next_id++;
-      child.parents = std::move(parents);
+      child.parents.assign(1, a);
+      if (b != nullptr) child.parents.push_back(*b);
       child.birth_generation = child_generation;
-      next.push_back(std::move(child));
+      child.evaluations = 0;
+      child.evaluated = false;
     };
 
-    const std::size_t cx_end = m_makeup.elites + m_makeup.crossover_offspring;
-    while (next.size() < cx_end) {
-      const std::size_t slot = next.size();
+    const std::size_t cx_end =
+        std::min(m_makeup.elites + m_makeup.crossover_offspring, s.population_size);
+    while (slot < cx_end) {
       rng r = rng::stream(s.seed, {s.generation, slot, tag("vary")});
       const auto& a = draw_parent();
       const auto& b = draw_parent();
-      auto [c1, c2] = m_crossover->apply(a.genome, b.genome, r);
+      const bool both = slot + 1 < cx_end;
+      G& c1 = next[slot].genome;
+      G& c2 = both ? next[slot + 1].genome : m_spare;
+      m_crossover->apply_into(a.genome, b.genome, c1, c2, r);
       if (m_makeup.mutate_crossover_offspring) {
         m_mutation->apply(c1, r);
         m_mutation->apply(c2, r);
       }
-      make_child(std::move(c1), {a.id, b.id});
-      if (next.size() < cx_end) make_child(std::move(c2), {a.id, b.id});
+      const std::uint64_t ids[2] = {a.id, b.id};
+      renew(next[slot++], ids[0], &ids[1]);
+      if (both) renew(next[slot++], ids[0], &ids[1]);
     }
-    while (next.size() < s.population_size) {
-      const std::size_t slot = next.size();
+    for (; slot < s.population_size; ++slot) {
       rng r = rng::stream(s.seed, {s.generation, slot, tag("vary")});
       const auto& a = draw_parent();
-      G g = a.genome;
-      m_mutation->apply(g, r);
-      make_child(std::move(g), {a.id});
+      next[slot].genome = a.genome;
+      m_mutation->apply(next[slot].genome, r);
+      renew(next[slot], a.id, nullptr);
     }
-    s.pop = std::move(next);
-    s.used.clear();  // the records were of the replaced population
+    std::swap(s.pop, next);
+    // The records were of the replaced population; emptied, they keep their capacity.
+    for (auto& u : s.used)
+      u.clear();
   }
 
  private:
   vary_makeup m_makeup;
   std::unique_ptr<crossover<G>> m_crossover;
   std::unique_ptr<mutation<G>> m_mutation;
+  population<G> m_next;              ///< the population replaced last generation, recycled
+  std::vector<std::size_t> m_order;  ///< the elites' indices
+  G m_spare{};                       ///< the unused second child of an odd crossover count
 };
 
 }  // namespace gnp

@@ -184,6 +184,11 @@ TEST(Checkpoint, TextEqualsTheDocument) {
   std::string text;
   append_checkpoint_text(text, s, 2, timing);
   EXPECT_EQ(text, make_checkpoint(s, 2, timing).dump());
+  // The same bytes from the kept text of the run's constants.
+  const checkpoint_constants constants{s.config.dump(), s.problem_state.dump()};
+  std::string from_constants;
+  append_checkpoint_text(from_constants, s, 2, timing, &constants);
+  EXPECT_EQ(from_constants, text);
   // Encoding seals the text: the placeholder becomes the checksum, nothing else changes.
   std::string encoded = "old content";
   encode_checkpoint(encoded, s, 2, timing, "json");

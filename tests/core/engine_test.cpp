@@ -1,10 +1,13 @@
 #include "core/engine.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,24 @@
 #include "core/genomes/real_vector.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
+
+// Every allocation of the process is counted, so that a test can see what a generation costs.
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+}  // namespace
+
+// Not inlined: GCC would see free() meet a pointer from operator new and warn of a mismatch.
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace gnp {
 namespace {
@@ -253,6 +274,62 @@ TEST(EngineParallel, CoalescedCheckpointsHoldWhatTheWaitingOnesHoldAndKeepTheirM
   EXPECT_EQ(read_text_file(all / "stats.csv"), read_text_file(some / "stats.csv"));
   EXPECT_EQ(normalized(some / "checkpoints" / "gen-000599.json"),
             normalized(all / "checkpoints" / "gen-000599.json"));
+}
+
+TEST(EngineParallel, QueuedMilestonesAllReachTheDiskWholeAndTheRunResumesFromOne) {
+  // 3,000 generations of a fraction of a millisecond each with every 10th kept: far more kept
+  // checkpoints than one fsync each could write while the loop runs; they queue and are written
+  // in batches.
+  auto raw = config("rastrigin", 3000);
+  raw["checkpoint"] = {{"keep_last", 3}, {"keep_every", 10}};
+  const auto d = fresh_dir("queued_milestones");
+  ASSERT_EQ(run_in(d, raw, 1), 0);
+  const auto written = checkpoint_generations(d);
+  std::vector<std::uint64_t> milestones;
+  for (const std::uint64_t g : written)
+    if (g % 10 == 0) milestones.push_back(g);
+  ASSERT_EQ(milestones.size(), 300u);
+  EXPECT_EQ(written.back(), 2999u);
+  const auto hash = config_identity_hash(resolve_config(raw));
+  for (const std::uint64_t g : written)
+    EXPECT_NO_THROW(
+        read_checkpoint_document(d / "checkpoints" / checkpoint_file_name(g, "json"), hash))
+        << g;
+  const std::string stats = read_text_file(d / "stats.csv");
+  // Resume from a milestone in the middle: the same history to the end.
+  for (const std::uint64_t g : written)
+    if (g > 1500) std::filesystem::remove(d / "checkpoints" / checkpoint_file_name(g, "json"));
+  ASSERT_EQ(resume_in(d, raw), 0);
+  EXPECT_EQ(read_text_file(d / "stats.csv"), stats);
+  EXPECT_EQ(checkpoint_generations(d).size(), written.size());
+}
+
+TEST(Engine, AGenerationAllocatesNothingPerIndividual) {
+  // Allocations per generation once the buffers have their sizes, for a population of 50 and
+  // of 1,000, in a run with a folder (stats.csv, checkpoints every 10th generation written and
+  // waited for, so that the writer's share is the same in every window counted).
+  auto per_generation = [](int population) {
+    auto raw = config("rastrigin", 1);
+    raw["population_size"] = population;
+    raw["checkpoint"] = {{"keep_last", 2}, {"every", 10}, {"coalesce", false}};
+    auto count = [&](int generations) {
+      raw["stop"]["generations"] = generations;
+      const auto d = fresh_dir("allocations_" + std::to_string(population));
+      const std::uint64_t before = g_allocations.load();
+      EXPECT_EQ(run_in(d, raw, 1), 0);
+      return g_allocations.load() - before;
+    };
+    const std::uint64_t short_run = count(20), long_run = count(220);
+    return static_cast<double>(long_run - short_run) / 200.0;
+  };
+  const double small = per_generation(50), large = per_generation(1000);
+  std::cout << "allocations per generation: population 50: " << small
+            << ", population 1000: " << large << "\n";
+  // None per individual: what remains is the writer's per checkpoint (its timing document,
+  // file names, the directory listing of the retention policy, best.json), a few dozen spread
+  // over the ten generations of each write.
+  EXPECT_LT(large, 60.0);
+  EXPECT_LT(large, small + 5.0);
 }
 
 TEST(Engine, CheckpointEveryIsRefusedForIslandRuns) {

@@ -30,6 +30,29 @@ TEST(JsonIo, AtomicWriteReplacesAndLeavesNoTemporary) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(JsonIo, BatchWriteMakesEveryFileWholeAndLeavesNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / "gnp_json_io_batch";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "b.txt", "old");
+  const std::string a = "first", b(100000, 'b'), c = "third";
+  write_files_atomic(dir, {{"a.txt", &a}, {"b.txt", &b}, {"c.txt", &c}});
+  EXPECT_EQ(read_text_file(dir / "a.txt"), a);
+  EXPECT_EQ(read_text_file(dir / "b.txt"), b);
+  EXPECT_EQ(read_text_file(dir / "c.txt"), c);
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_FALSE(is_atomic_write_temporary(e.path().filename().string())) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 3u);
+  // A failing batch (a name that is a folder cannot be replaced by a file) leaves no temporary.
+  std::filesystem::create_directories(dir / "d.txt" / "x");
+  EXPECT_THROW(write_files_atomic(dir, {{"e.txt", &a}, {"d.txt", &b}}), std::runtime_error);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_FALSE(is_atomic_write_temporary(e.path().filename().string())) << e.path();
+}
+
 TEST(JsonIo, CommentsAreAllowedInConfigs) {
   const auto d = temp_dir("comments");
   std::ofstream(d / "c.json") << "// a comment\n{\"a\": /* inline */ 3}\n";

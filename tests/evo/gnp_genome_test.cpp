@@ -152,7 +152,7 @@ TEST(GnpGenome, ReadsTheEarlierKeyedForm) {
 TEST(GnpGenome, HashIsStableAndContentSensitive) {
   const gnp_genome g = small();
   // Stored once from this implementation: the hash must not change between builds.
-  EXPECT_EQ(genome_hash(g), 6723959478406002069ULL);
+  EXPECT_EQ(genome_hash(g), 10340816982691267455ULL);
   gnp_genome h = g;
   EXPECT_EQ(genome_hash(h), genome_hash(g));
   h.nodes[2].subs[0].q = 0.5;

@@ -20,6 +20,45 @@ constexpr std::uint64_t k_golden_connection_move = 8574537780641666967ULL;
 constexpr std::uint64_t k_golden_function_move = 10422220929991125465ULL;
 constexpr std::uint64_t k_golden_gene_move = 4065687511508110633ULL;
 
+// FNV-1a over a genome's content as the stored values were taken with, written out here so that
+// they check the operators alone, whatever genome_hash becomes.
+std::uint64_t fnv(const void* data, std::size_t size, std::uint64_t h) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t content_hash(const gnp_genome& g) {
+  auto number = [](double v, std::uint64_t h) {
+    if (v == 0.0) v = 0.0;
+    return fnv(&v, sizeof v, h);
+  };
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  const std::uint64_t n = g.nodes.size();
+  h = fnv(&n, sizeof n, h);
+  for (const auto& node : g.nodes) {
+    const auto type = static_cast<std::uint8_t>(node.type);
+    h = fnv(&type, sizeof type, h);
+    h = fnv(&node.time_delay, sizeof node.time_delay, h);
+    const std::uint64_t subs = node.subs.size();
+    h = fnv(&subs, sizeof subs, h);
+    for (const auto& s : node.subs) {
+      const std::uint64_t len = s.function.size();
+      h = fnv(&len, sizeof len, h);
+      h = fnv(s.function.data(), s.function.size(), h);
+      h = number(s.param, h);
+      h = number(s.q, h);
+      const std::uint64_t c = s.connections.size();
+      h = fnv(&c, sizeof c, h);
+      h = fnv(s.connections.data(), s.connections.size() * sizeof(std::uint32_t), h);
+    }
+  }
+  return h;
+}
+
 const gnp_space& space() {
   static const gnp_space s(nlohmann::json::parse(R"({"sub_nodes": 2, "q_init": 0.0})"));
   return s;
@@ -68,7 +107,7 @@ TEST(GnpOperators, CrossoverStability) {
   }
   EXPECT_GT(from_b, 0u);
   EXPECT_LT(from_b, a.size() / 2);
-  EXPECT_EQ(genome_hash(c1) ^ (genome_hash(c2) * 31), k_golden_crossover);
+  EXPECT_EQ(content_hash(c1) ^ (content_hash(c2) * 31), k_golden_crossover);
 }
 
 TEST(GnpOperators, CrossoverWithPcOneSwapsEverything) {
@@ -88,7 +127,7 @@ TEST(GnpOperators, MutationStability) {
   op.apply(g, r);
   EXPECT_NO_THROW(space().validate(g));
   EXPECT_GT(differing_genes(before, g), 0u);
-  EXPECT_EQ(genome_hash(g), k_golden_mutation);
+  EXPECT_EQ(content_hash(g), k_golden_mutation);
 }
 
 TEST(GnpOperators, MutationKeepsGenomesValidAndResetsMutatedQValues) {
@@ -133,7 +172,7 @@ std::uint64_t move_once(single_gene_move::kind k, std::uint64_t seed, std::size_
       if (g.nodes[i].subs[s].connections != before.nodes[i].subs[s].connections &&
           g.nodes[i].subs[s].function == before.nodes[i].subs[s].function)
         *functions_only = false;
-  return genome_hash(g);
+  return content_hash(g);
 }
 
 TEST(GnpOperators, SingleConnectionMoveStability) {

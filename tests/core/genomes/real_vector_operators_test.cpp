@@ -23,8 +23,23 @@ void expect_in_bounds(const real_vector& g) {
   }
 }
 
+// FNV-1a over the coordinates' bytes, written out here so that the stored values check the
+// operators alone, whatever genome_hash becomes.
+std::uint64_t coordinates_hash(const real_vector& g) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (double v : g.values) {
+    if (v == 0.0) v = 0.0;
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    for (std::size_t i = 0; i < sizeof v; ++i) {
+      h ^= p[i];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  return h;
+}
+
 std::uint64_t fingerprint(const real_vector& a, const real_vector& b = {}) {
-  return genome_hash(a) ^ (genome_hash(b) * 31);
+  return coordinates_hash(a) ^ (coordinates_hash(b) * 31);
 }
 
 // Stability tests: a fixed seed must keep giving the same offspring. A change of these values
