@@ -126,10 +126,11 @@ std::string content_hash(const std::string& bytes, const std::string& format) {
   const std::size_t v = bytes.rfind(version);
   if (t == std::string::npos || v == std::string::npos || v < t) return sha256_hex(bytes);
   const std::size_t value = t + timing.size();
-  std::string without;
-  without.reserve(bytes.size() - (v - value));
-  without.append(bytes, 0, value).append(bytes, v, std::string::npos);
-  return sha256_hex(without);
+  const std::string_view all(bytes);
+  sha256_hasher h;
+  h.update(all.substr(0, value));
+  h.update(all.substr(v));
+  return h.hex_digest();
 }
 
 }  // namespace

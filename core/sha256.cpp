@@ -1,9 +1,13 @@
 #include "core/sha256.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstdio>
-#include <vector>
+#include <cstring>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace gnp {
 
@@ -23,7 +27,7 @@ inline std::uint32_t rotr(std::uint32_t x, int n) {
   return (x >> n) | (x << (32 - n));
 }
 
-void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
+void compress_portable(std::uint32_t* h, const unsigned char* block) {
   std::array<std::uint32_t, 64> w{};
   for (int i = 0; i < 16; ++i)
     w[i] = (std::uint32_t{block[4 * i]} << 24) | (std::uint32_t{block[4 * i + 1]} << 16) |
@@ -33,7 +37,7 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
     const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
     w[i] = w[i - 16] + s0 + w[i - 7] + s1;
   }
-  auto [a, b, c, d, e, f, g, hh] = h;
+  std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
   for (int i = 0; i < 64; ++i) {
     const std::uint32_t s1 = rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25);
     const std::uint32_t ch = (e & f) ^ (~e & g);
@@ -60,27 +64,139 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
   h[7] += hh;
 }
 
-}  // namespace
-
-std::string sha256_hex(std::string_view data) {
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::vector<unsigned char> msg(data.begin(), data.end());
-  const std::uint64_t bit_length = static_cast<std::uint64_t>(data.size()) * 8;
-  msg.push_back(0x80);
-  while (msg.size() % 64 != 56)
-    msg.push_back(0);
-  for (int i = 7; i >= 0; --i)
-    msg.push_back(static_cast<unsigned char>(bit_length >> (8 * i)));
-  for (std::size_t off = 0; off < msg.size(); off += 64)
-    compress(h, msg.data() + off);
-  std::string out;
-  char buf[9];
-  for (const auto word : h) {
-    std::snprintf(buf, sizeof buf, "%08x", word);
-    out += buf;
+#if defined(__x86_64__) || defined(__i386__)
+#define GNP_SHA256_X86 1
+// The four-rounds-at-a-time instructions of the SHA extensions, with the message schedule in
+// the same groups of four words: W[4t..4t+3] = msg2(msg1(W[t-4], W[t-3]) + W[4t-7..4t-4],
+// W[t-1]) for t >= 4.
+__attribute__((target("sha,sse4.1"))) void compress_sha_ni(std::uint32_t* h,
+                                                           const unsigned char* block) {
+  const __m128i byte_swap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
+  __m128i tmp = _mm_loadu_si128(reinterpret_cast<const __m128i*>(h));         // DCBA
+  __m128i state1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(h + 4));  // HGFE
+  tmp = _mm_shuffle_epi32(tmp, 0xB1);                                         // CDAB
+  state1 = _mm_shuffle_epi32(state1, 0x1B);                                   // EFGH
+  __m128i state0 = _mm_alignr_epi8(tmp, state1, 8);                           // ABEF
+  state1 = _mm_blend_epi16(state1, tmp, 0xF0);                                // CDGH
+  const __m128i abef = state0, cdgh = state1;
+  __m128i w[16];
+  for (int t = 0; t < 16; ++t) {
+    if (t < 4) {
+      w[t] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * t)),
+                              byte_swap);
+    } else {
+      __m128i x = _mm_sha256msg1_epu32(w[t - 4], w[t - 3]);
+      x = _mm_add_epi32(x, _mm_alignr_epi8(w[t - 1], w[t - 2], 4));
+      w[t] = _mm_sha256msg2_epu32(x, w[t - 1]);
+    }
+    __m128i msg = _mm_add_epi32(
+        w[t], _mm_loadu_si128(reinterpret_cast<const __m128i*>(k_round.data() + 4 * t)));
+    state1 = _mm_sha256rnds2_epu32(state1, state0, msg);
+    msg = _mm_shuffle_epi32(msg, 0x0E);
+    state0 = _mm_sha256rnds2_epu32(state0, state1, msg);
   }
+  state0 = _mm_add_epi32(state0, abef);
+  state1 = _mm_add_epi32(state1, cdgh);
+  tmp = _mm_shuffle_epi32(state0, 0x1B);        // FEBA
+  state1 = _mm_shuffle_epi32(state1, 0xB1);     // DCHG
+  state0 = _mm_blend_epi16(tmp, state1, 0xF0);  // DCBA
+  state1 = _mm_alignr_epi8(state1, tmp, 8);     // HGFE
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(h), state0);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(h + 4), state1);
+}
+
+bool cpu_has_sha() noexcept {
+  static const bool has = __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1");
+  return has;
+}
+#endif
+
+using compress_fn = void (*)(std::uint32_t*, const unsigned char*);
+
+compress_fn best_compress() noexcept {
+#ifdef GNP_SHA256_X86
+  if (cpu_has_sha()) return compress_sha_ni;
+#endif
+  return compress_portable;
+}
+
+constexpr std::array<std::uint32_t, 8> initial_state = {
+    0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+
+std::string hex(const std::array<std::uint32_t, 8>& h) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string out(64, '0');
+  for (std::size_t i = 0; i < 8; ++i)
+    for (std::size_t k = 0; k < 8; ++k)
+      out[8 * i + k] = digits[(h[i] >> (28 - 4 * k)) & 0xF];
   return out;
 }
+
+/// Pads the last `size` bytes of a message of `length` bytes (size < 64) into one or two final
+/// blocks, compresses them and returns the digest.
+std::string finish(std::array<std::uint32_t, 8>& h, const unsigned char* tail, std::size_t size,
+                   std::uint64_t length, compress_fn compress) {
+  std::array<unsigned char, 128> last{};
+  std::memcpy(last.data(), tail, size);
+  last[size] = 0x80;
+  const std::size_t blocks = size + 9 <= 64 ? 1 : 2;
+  const std::uint64_t bits = length * 8;
+  for (std::size_t i = 0; i < 8; ++i)
+    last[64 * blocks - 1 - i] = static_cast<unsigned char>(bits >> (8 * i));
+  for (std::size_t b = 0; b < blocks; ++b)
+    compress(h.data(), last.data() + 64 * b);
+  return hex(h);
+}
+
+std::string digest(std::string_view data, compress_fn compress) {
+  std::array<std::uint32_t, 8> h = initial_state;
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+  std::size_t n = data.size();
+  for (; n >= 64; n -= 64, p += 64)
+    compress(h.data(), p);
+  return finish(h, p, n, data.size(), compress);
+}
+
+}  // namespace
+
+sha256_hasher::sha256_hasher() noexcept : m_state(initial_state) {}
+
+void sha256_hasher::update(std::string_view data) noexcept {
+  const compress_fn compress = best_compress();
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+  std::size_t n = data.size();
+  m_length += n;
+  if (m_block_size > 0) {
+    const std::size_t take = std::min(n, 64 - m_block_size);
+    std::memcpy(m_block.data() + m_block_size, p, take);
+    m_block_size += take;
+    p += take;
+    n -= take;
+    if (m_block_size < 64) return;
+    compress(m_state.data(), m_block.data());
+    m_block_size = 0;
+  }
+  for (; n >= 64; n -= 64, p += 64)
+    compress(m_state.data(), p);
+  std::memcpy(m_block.data(), p, n);
+  m_block_size = n;
+}
+
+std::string sha256_hasher::hex_digest() {
+  return finish(m_state, m_block.data(), m_block_size, m_length, best_compress());
+}
+
+std::string sha256_hex(std::string_view data) {
+  return digest(data, best_compress());
+}
+
+namespace detail {
+bool sha256_uses_cpu_extensions() noexcept {
+  return best_compress() != compress_portable;
+}
+std::string sha256_hex_portable(std::string_view data) {
+  return digest(data, compress_portable);
+}
+}  // namespace detail
 
 }  // namespace gnp

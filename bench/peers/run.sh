@@ -7,7 +7,9 @@
 # kept history (keep_every 0: coalesced writes only), with --checkpoint-wait
 # (every generation written, the loop waiting for each write) and with --checkpoint-every 1000;
 # its time is the whole command (start-up and the final checkpoint included), pagmo2's and
-# DEAP's only their loops.
+# DEAP's only their loops. Then the same GA with a fitness of about 100 microseconds
+# (rastrigin.cost_iterations 1000 in gnp, the same repetition in pagmo_sga.cpp): gnp on 1 and
+# 2 threads against pagmo2's sga, which evaluates serially.
 #
 # Installs libpagmo-dev and python3-deap from Debian when they are missing (scripts/deps.sh
 # peers). Writes bench/results/peers.json.
@@ -23,7 +25,7 @@ if [[ ! -x $gnp ]]; then
 fi
 out=build/peers
 mkdir -p "$out"
-g++ -O2 -std=c++17 bench/peers/pagmo_sga.cpp -o "$out/pagmo_sga" -lpagmo -lboost_serialization \
+g++ -O2 -std=c++20 bench/peers/pagmo_sga.cpp -o "$out/pagmo_sga" -lpagmo -lboost_serialization \
   -ltbb -pthread
 work=$(mktemp -d "${TMPDIR:-/tmp}/gnp-peers.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -36,14 +38,24 @@ c["checkpoint"]["keep_every"] = 0
 print(json.dumps(c))
 PY
 
-gnp_run() {  # label generations config extra-args...
-  local label=$1 generations=$2 config=$3
-  shift 3
+# The same GA with a fitness of about 100 microseconds: rastrigin.cost_iterations repeats the
+# function (about 0.1 microseconds each here).
+cost=1000
+/usr/bin/python3 - configs/rastrigin.json "$cost" >"$work/rastrigin-cost.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))
+c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": int(sys.argv[2])}}
+print(json.dumps(c))
+PY
+
+gnp_run() {  # label generations config threads extra-args...
+  local label=$1 generations=$2 config=$3 threads=$4
+  shift 4
   local dir=$work/$label
   rm -rf "$dir"
   local t0 t1
   t0=$(date +%s%N)
-  "$gnp" run --config "$config" --generations "$generations" --threads 1 --quiet \
+  "$gnp" run --config "$config" --generations "$generations" --threads "$threads" --quiet \
     --out "$dir" "$@"
   t1=$(date +%s%N)
   local evaluations
@@ -53,11 +65,16 @@ gnp_run() {  # label generations config extra-args...
 
 {
   for rep in 1 2 3; do
-    echo "gnp_default $(gnp_run default 30000 configs/rastrigin.json)"
-    echo "gnp_keep_every_0 $(gnp_run keep0 30000 "$work/rastrigin-keep0.json")"
-    echo "gnp_wait_every_1 $(gnp_run wait1 3000 configs/rastrigin.json --checkpoint-wait)"
-    echo "gnp_every_1000 $(gnp_run every1000 30000 configs/rastrigin.json --checkpoint-every 1000)"
+    echo "gnp_default $(gnp_run default 30000 configs/rastrigin.json 1)"
+    echo "gnp_keep_every_0 $(gnp_run keep0 30000 "$work/rastrigin-keep0.json" 1)"
+    echo "gnp_wait_every_1 $(gnp_run wait1 3000 configs/rastrigin.json 1 --checkpoint-wait)"
+    echo "gnp_every_1000 $(gnp_run every1000 30000 configs/rastrigin.json 1 --checkpoint-every 1000)"
     echo "pagmo2_sga $("$out/pagmo_sga" 30000 "$rep")"
+    # About 100 us per evaluation: gnp on 1 and 2 threads, pagmo2's sga (which evaluates
+    # serially).
+    echo "gnp_cost_1_thread $(gnp_run cost1 100 "$work/rastrigin-cost.json" 1)"
+    echo "gnp_cost_2_threads $(gnp_run cost2 100 "$work/rastrigin-cost.json" 2)"
+    echo "pagmo2_sga_cost $("$out/pagmo_sga" 100 "$rep" "$cost")"
     echo "deap $(/usr/bin/python3 bench/peers/deap_ga.py 300 "$rep")"
   done
 } >"$work/rows.txt"
@@ -89,6 +106,11 @@ result["ratios"] = {
     for g in ("gnp_default", "gnp_keep_every_0", "gnp_wait_every_1", "gnp_every_1000")
     for peer in ("pagmo2_sga", "deap")
 }
+result["ratios"].update({
+    "gnp_cost_2_threads / gnp_cost_1_thread": rate["gnp_cost_2_threads"] / rate["gnp_cost_1_thread"],
+    "gnp_cost_2_threads / pagmo2_sga_cost": rate["gnp_cost_2_threads"] / rate["pagmo2_sga_cost"],
+    "gnp_cost_1_thread / pagmo2_sga_cost": rate["gnp_cost_1_thread"] / rate["pagmo2_sga_cost"],
+})
 json.dump(result, open(sys.argv[2], "w"), indent=2)
 for k, v in rate.items():
     print(f"{k:16s} {v:12.0f} evaluations/s")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# kill -9 at 20 moments spread over a run, with coalesced checkpoints (the default) and every third:
+# kill -9 at 20 moments spread over a run (the first two before its first checkpoint), with
+# coalesced checkpoints (the default) and every third:
 # each time the run is resumed (killed before its first checkpoint, `gnp resume` starts it again
 # in place) and ends with the same stats.csv and final checkpoint as the uninterrupted run. The
 # moments come from a fixed sequence, so a failure can be repeated.
@@ -30,8 +31,12 @@ for k in $(seq 1 "$kills"); do
   "$GNP" run --config slow.json --threads 2 --out cut --quiet --checkpoint-every "$every" \
     2>/dev/null &
   pid=$!
-  # A moment in [0, run time) from the fixed sequence.
-  sleep "$(awk -v r="$RANDOM" -v t="$run_ns" 'BEGIN { printf "%.3f", r / 32768 * t / 1e9 }')"
+  # A moment in [0, run time) from the fixed sequence; the first two kills come at once and
+  # after 20 ms, before the run has written anything or its first checkpoint.
+  moment=$(awk -v r="$RANDOM" -v t="$run_ns" 'BEGIN { printf "%.3f", r / 32768 * t / 1e9 }')
+  ((k == 1)) && moment=0
+  ((k == 2)) && moment=0.02
+  sleep "$moment"
   kill -9 "$pid" 2>/dev/null || true
   wait "$pid" 2>/dev/null || true
   newest=$(ls cut/checkpoints 2>/dev/null | grep '^gen-' | tail -n 1 || true)

@@ -1,5 +1,8 @@
 #include "core/sha256.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -22,6 +25,29 @@ TEST(Sha256, PaddingBoundaries) {
   EXPECT_NE(sha256_hex(std::string(55, 'x')), sha256_hex(std::string(56, 'x')));
   EXPECT_EQ(sha256_hex(std::string(64, 'a')),
             "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
+}
+
+TEST(Sha256, CpuExtensionsAndPortableCodeAgreeAndSoDoesTheIncrementalHasher) {
+  std::cout << "SHA extensions " << (detail::sha256_uses_cpu_extensions() ? "used" : "absent")
+            << "\n";
+  std::string data;
+  std::uint64_t x = 88172645463325252ULL;
+  for (std::size_t i = 0; i < 5000; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    data.push_back(static_cast<char>(x));
+  }
+  for (const std::size_t n : {0, 1, 55, 56, 63, 64, 65, 119, 120, 128, 1000, 4999, 5000}) {
+    const std::string_view part(data.data(), n);
+    const std::string expected = detail::sha256_hex_portable(part);
+    EXPECT_EQ(sha256_hex(part), expected) << n;
+    // In uneven pieces, so that pieces straddle the 64-byte blocks.
+    sha256_hasher h;
+    for (std::size_t at = 0, step = 1; at < n; at += step, step = step * 3 % 97 + 1)
+      h.update(part.substr(at, std::min(step, n - at)));
+    EXPECT_EQ(h.hex_digest(), expected) << n;
+  }
 }
 
 }  // namespace
