@@ -345,9 +345,11 @@ double compiled_engine::condition(state& st, const rule_info& r,
 void compiled_engine::emit(state& st, const block_info& b, std::uint32_t rule_in_block,
                            double degree) const noexcept {
   const rule_info& r = m_rules[b.first_rule + rule_in_block];
+  // Hedges modify the degree cumulatively, as fuzzylite 6's Consequent::modify does: each
+  // conclusion starts from the degree the previous one left (see engine::process).
+  double d = degree;
   for (std::uint32_t c = 0; c < r.conclusion_count; ++c) {
     const conclusion& cc = m_conclusions[r.first_conclusion + c];
-    double d = degree;
     for (std::uint32_t h = cc.hedge_count; h-- > 0;)
       d = apply(m_hedges[cc.first_hedge + h], d);
     const std::uint32_t slot =

@@ -99,9 +99,13 @@ void engine::process() {
     for (const rule& r : b.rules) {
       const double degree = r.weight * condition_degree(r, b);
       if (!is_gt(degree, 0.0)) continue;
+      // fuzzylite 6's Consequent::modify hedges the degree in place, and its examples' outputs
+      // follow from that: a conclusion's hedges act on the degree the previous conclusion left
+      // (in `a is very X and b is Y`, Y gets the squared degree too). A conclusion on a disabled
+      // output is skipped, hedges included.
+      double d = degree;
       for (const proposition& c : r.conclusions) {
         if (!m_system.outputs[c.variable].enabled) continue;
-        double d = degree;
         for (std::size_t h = c.hedges.size(); h-- > 0;)
           d = apply(c.hedges[h], d);
         m_outputs[c.variable].activated.push_back({c.term, d, b.implication});

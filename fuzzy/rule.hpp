@@ -7,7 +7,8 @@
 // joined by `and` (binding tighter) and `or`, with parentheses; a variable may be an input or an
 // output (then its activation degree for that term, from the rules evaluated before it in the
 // same call). The conclusion is one or more `output is [hedge ...] term` joined by `and`; hedges
-// there modify the rule's activation degree. `with w` multiplies the activation degree by w.
+// there modify the rule's activation degree in place, as fuzzylite 6 does, so that a conclusion
+// starts from the degree the one before it left. `with w` multiplies the activation degree by w.
 // A rule fires when weight x degree > 1e-6.
 
 #include <cstddef>

@@ -71,6 +71,18 @@ TEST(CompiledEngineOracle, EverySystemMatchesFuzzylite) {
   }
 }
 
+TEST(CompiledEngine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
+  const compiled_engine fast(read_fll_file((test::data_dir() / "hedged_conclusions.fll").string()));
+  auto st = fast.make_state();
+  const double in[2] = {5.0, 1.0};
+  double out[4];
+  fast.process(st, in, out);
+  // cheap, off (disabled), generous, shaped: see the interpreted engine's test.
+  EXPECT_DOUBLE_EQ(out[0], 14.0);
+  EXPECT_TRUE(std::isnan(out[1]));
+  EXPECT_DOUBLE_EQ(out[2], 16.0);
+}
+
 TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {
   const fuzzy::system s = read_fll_file((test::data_dir() / "lock_previous.fll").string());
   const compiled_engine fast(s);

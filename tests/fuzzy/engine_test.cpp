@@ -88,6 +88,25 @@ RuleBlock:
   rule: if x is high then y is large
 )";
 
+TEST(Engine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
+  engine e(read_fll_file((test::data_dir() / "hedged_conclusions.fll").string()));
+  e.set_input("food", 5.0);
+  e.set_input("service", 1.0);
+  e.process();
+  // Rule 1 fires at 0.5: `cheap is very low` takes 0.25, the disabled `off is very low` is
+  // skipped hedge and all, and `generous is low` gets the 0.25 very left, not 0.5; rules 2 and 4
+  // fire at 0.5 with no hedge before generous. fuzzylite gives 14 and 16 (15 with 0.5).
+  const std::size_t generous = e.output_index("generous");
+  ASSERT_EQ(e.activations(generous).size(), 3u);
+  EXPECT_EQ(e.activations(generous)[0].degree, 0.25);
+  EXPECT_EQ(e.activations(generous)[1].degree, 0.5);
+  EXPECT_DOUBLE_EQ(e.output("cheap"), 14.0);
+  EXPECT_DOUBLE_EQ(e.output("generous"), 16.0);
+  // The Mamdani output's `somewhat low` starts from that 0.25 too: sqrt(0.25).
+  const std::size_t shaped = e.output_index("shaped");
+  EXPECT_EQ(e.activations(shaped)[0].degree, 0.5);
+}
+
 TEST(Engine, NamesInputsAndOutputs) {
   engine e(parse_fll(small_system));
   EXPECT_EQ(e.input_index("x"), 0u);
