@@ -38,6 +38,8 @@ find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Header-only Boost.Math: the Student t distribution of the hypothesis tests in compare/.
 find_package(Boost 1.74 REQUIRED)
+# muParser evaluates the formulas of fuzzylite's Function terms (fuzzy/formula.cpp).
+find_package(muparser 2.3 REQUIRED)
 
 # Order follows the dependency direction of the layout: a folder only uses folders above it.
 add_subdirectory(core)

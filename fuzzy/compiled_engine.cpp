@@ -371,8 +371,9 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
   for (std::size_t k = 0; k < nt; ++k) {
     const input_term& t = m_input_terms[k];
     const double x = st.inputs[t.variable];
-    st.memberships[k] = t.kind == term_kind::triangle ? triangle(t.p, t.height, x)
-                                                      : m_input_term_full[k].membership(x, values);
+    st.memberships[k] = t.kind == term_kind::triangle
+                            ? triangle(t.p, t.height, x)
+                            : m_input_term_full[k].membership(x, values, st.outputs);
   }
   bool any_nan = false;
   for (std::size_t k = 0; k < nt; ++k)
@@ -482,8 +483,8 @@ double compiled_engine::weighted(const state& st, const output_info& info,
     const std::uint32_t slot = info.first_activation + a;
     const double w = st.activated_degree[slot];
     const term& t = m_output_terms[info.first_term + st.activated_term[slot]];
-    const double z = takagi_sugeno ? t.membership(w, values)
-                                   : t.tsukamoto(w, info.minimum, info.maximum, values);
+    const double z = takagi_sugeno ? t.membership(w, values, st.outputs)
+                                   : t.tsukamoto(w, info.minimum, info.maximum, values, st.outputs);
     sum += w * z;
     weights += w;
   }
@@ -549,7 +550,7 @@ double compiled_engine::integral(state& st, const output_info& info,
   const bool bisector = info.defuzz.kind == defuzzifier_kind::bisector;
   double* mu_right = st.samples_right.data();
   const std::span<const double> values(st.inputs);
-  auto fold = [&](double* out, std::uint32_t first_row) {
+  auto fold = [&](double* out, const double* at, std::uint32_t first_row) {
     for (std::uint32_t i = 0; i < n; ++i)
       out[i] = 0.0;
     for (std::uint32_t a = 0; a < count; ++a) {
@@ -558,7 +559,12 @@ double compiled_engine::integral(state& st, const output_info& info,
       const double d = st.activated_degree[slot];
       const auto imp = static_cast<t_norm>(st.activated_implication[slot]);
       const term& term_t = m_output_terms[info.first_term + t];
-      if (term_t.depends_on_inputs()) {
+      if (term_t.kind() == term_kind::function) {
+        // Not sampled when compiling: its value follows the variables, and x.
+        for (std::uint32_t i = 0; i < n; ++i)
+          out[i] =
+              compute(agg, out[i], compute(imp, term_t.membership(at[i], values, st.outputs), d));
+      } else if (term_t.depends_on_inputs()) {
         const double y = term_t.membership(0.0, values);
         for (std::uint32_t i = 0; i < n; ++i)
           out[i] = compute(agg, out[i], compute(imp, y, d));
@@ -569,8 +575,8 @@ double compiled_engine::integral(state& st, const output_info& info,
       }
     }
   };
-  fold(mu, info.first_row);
-  if (bisector) fold(mu_right, info.first_right + n);
+  fold(mu, xs, info.first_row);
+  if (bisector) fold(mu_right, m_table.data() + info.first_right, info.first_right + n);
 
   switch (info.defuzz.kind) {
     case defuzzifier_kind::centroid: {

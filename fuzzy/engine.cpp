@@ -11,6 +11,7 @@ engine::engine(fuzzy::system s) : m_system(std::move(s)) {
   validate(m_system);
   m_inputs.assign(m_system.inputs.size(), nan);
   m_outputs.resize(m_system.outputs.size());
+  m_output_values.assign(m_system.outputs.size(), nan);
   restart();
 }
 
@@ -43,6 +44,8 @@ void engine::restart() noexcept {
     o.previous = nan;
     o.activated.clear();
   }
+  for (double& x : m_output_values)
+    x = nan;
 }
 
 double engine::activation_degree(std::size_t output, std::size_t term) const noexcept {
@@ -82,7 +85,8 @@ double engine::condition_degree(const rule& r, const rule_block& b) {
     } else if (p.output) {
       degree = activation_degree(p.variable, p.term);
     } else {
-      degree = m_system.inputs[p.variable].terms[p.term].membership(m_inputs[p.variable], m_inputs);
+      degree = m_system.inputs[p.variable].terms[p.term].membership(m_inputs[p.variable], m_inputs,
+                                                                    m_output_values);
     }
     while (h-- > 0)
       degree = apply(p.hedges[h], degree);
@@ -130,7 +134,7 @@ void engine::defuzzify(std::size_t i) {
       if (std::isnan(x)) return nan;
       double m = 0.0;
       for (const auto& a : o.activated) {
-        const double y = v.terms[a.term].membership(x, m_inputs);
+        const double y = v.terms[a.term].membership(x, m_inputs, m_output_values);
         m = compute(agg, m, std::isnan(x) ? nan : compute(*a.implication, y, a.degree));
       }
       return m;
@@ -143,14 +147,16 @@ void engine::defuzzify(std::size_t i) {
     for (const auto& a : o.activated) {
       const double w = a.degree;
       const term& t = v.terms[a.term];
-      const double z = takagi_sugeno ? t.membership(w, m_inputs)
-                                     : t.tsukamoto(w, v.minimum, v.maximum, m_inputs);
+      const double z = takagi_sugeno
+                           ? t.membership(w, m_inputs, m_output_values)
+                           : t.tsukamoto(w, v.minimum, v.maximum, m_inputs, m_output_values);
       sum += w * z;
       weights += w;
     }
     result = v.defuzz->kind == defuzzifier_kind::weighted_average ? sum / weights : sum;
   }
   o.value = v.lock_range ? clip(result, v.minimum, v.maximum) : result;
+  m_output_values[i] = o.value;
 }
 
 }  // namespace gnp::fuzzy

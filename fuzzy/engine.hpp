@@ -78,6 +78,8 @@ class engine {
   fuzzy::system m_system;
   std::vector<double> m_inputs;
   std::vector<output_state> m_outputs;
+  /// The outputs' current values side by side, as Function terms read them.
+  std::vector<double> m_output_values;
   std::vector<double> m_stack;
 };
 

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "fuzzy/number_text.hpp"
@@ -166,14 +167,23 @@ class fll_reader {
     } else if (key == "lock-range") {
       v.lock_range = boolean(key, value);
     } else if (key == "term") {
-      v.terms.push_back(parse_term(value));
+      // A Function term sees the variables declared before its own, as fuzzylite's reader,
+      // which checks a formula when it reads it, before the variable joins the engine.
+      constexpr bool input = std::is_same_v<Variable, input_variable>;
+      std::vector<std::string> inputs, outputs;
+      for (std::size_t i = 0; i + (input ? 1 : 0) < m_system.inputs.size(); ++i)
+        inputs.push_back(m_system.inputs[i].name);
+      for (std::size_t i = 0; i + (input ? 0 : 1) < m_system.outputs.size(); ++i)
+        outputs.push_back(m_system.outputs[i].name);
+      v.terms.push_back(parse_term(value, inputs, outputs));
     } else {
       return false;
     }
     return true;
   }
 
-  term parse_term(const std::string& value) const {
+  term parse_term(const std::string& value, const std::vector<std::string>& inputs,
+                  const std::vector<std::string>& outputs) const {
     const auto words = split_words(value);
     if (words.empty()) fail("expected 'term: NAME TYPE PARAMETERS...', got 'term:'");
     if (words.size() < 2)
@@ -181,6 +191,17 @@ class fll_reader {
     const auto kind = parse_term_kind(words[1]);
     if (!kind)
       fail("expected a term type after " + q("term: " + words[0]) + ", got " + q(words[1]));
+    if (*kind == term_kind::function) {
+      // The formula is the rest of the line, spaces included.
+      const std::size_t type_at = value.find(words[1], value.find(words[0]) + words[0].size());
+      const std::string text(trim(std::string_view(value).substr(type_at + words[1].size())));
+      if (text.empty()) fail("term " + q(words[0]) + ": expected a formula after 'Function'");
+      try {
+        return term(words[0], formula(text, inputs, outputs));
+      } catch (const std::invalid_argument& e) {
+        fail("term " + q(words[0]) + ": bad Function formula " + q(text) + ": " + e.what());
+      }
+    }
     std::vector<double> parameters;
     for (std::size_t i = 2; i < words.size(); ++i)
       parameters.push_back(number("as parameter " + std::to_string(i - 1) + " of " +
@@ -335,16 +356,20 @@ std::string write_fll(const fuzzy::system& s) {
     o << "  lock-range: " << boolean(v.lock_range) << "\n";
   };
   auto terms = [&](const std::vector<term>& ts) {
-    for (const term& t : ts)
-      o << "  term: " << t.name() << " " << to_string(t.kind()) << numbers(t.fll_parameters())
-        << "\n";
+    for (const term& t : ts) {
+      o << "  term: " << t.name() << " " << to_string(t.kind());
+      if (const formula* f = t.function_formula())
+        o << " " << f->text() << "\n";
+      else
+        o << numbers(t.fll_parameters()) << "\n";
+    }
   };
-  for (const auto& v : s.inputs) {
+  auto input = [&](const input_variable& v) {
     o << "InputVariable: " << v.name << "\n";
     common(v);
     terms(v.terms);
-  }
-  for (const auto& v : s.outputs) {
+  };
+  auto output = [&](const output_variable& v) {
     o << "OutputVariable: " << v.name << "\n";
     common(v);
     o << "  aggregation: " << (v.aggregation ? to_string(*v.aggregation) : "none") << "\n";
@@ -359,6 +384,26 @@ std::string write_fll(const fuzzy::system& s) {
     o << "  default: " << format_number(v.default_value) << "\n";
     o << "  lock-previous: " << boolean(v.lock_previous) << "\n";
     terms(v.terms);
+  };
+  // Inputs first, unless a Function term reads a variable not written yet (an input term reading
+  // an output): then each variable goes as soon as what its formulas read is written, which keeps
+  // the file readable whenever the order it was read in was.
+  std::size_t ni = 0, no = 0;
+  auto ready = [&](const auto& v) {
+    for (const term& t : v.terms)
+      if (const formula* f = t.function_formula())
+        for (const formula_variable& r : f->variables())
+          if ((r.from == formula_variable::source::input && r.index >= ni) ||
+              (r.from == formula_variable::source::output && r.index >= no))
+            return false;
+    return true;
+  };
+  while (ni < s.inputs.size() || no < s.outputs.size()) {
+    const bool input_ready = ni < s.inputs.size() && ready(s.inputs[ni]);
+    if (input_ready || no == s.outputs.size() || !ready(s.outputs[no]))
+      ni < s.inputs.size() ? input(s.inputs[ni++]) : output(s.outputs[no++]);
+    else
+      output(s.outputs[no++]);
   }
   for (const auto& b : s.rule_blocks) {
     o << "RuleBlock: " << b.name << "\n";

@@ -26,6 +26,10 @@ json number_json(double x) {
 json terms_json(const std::vector<term>& terms) {
   json out = json::array();
   for (const term& t : terms) {
+    if (const formula* f = t.function_formula()) {
+      out.push_back({{"name", t.name()}, {"type", "Function"}, {"formula", f->text()}});
+      continue;
+    }
     json p = json::array();
     for (const double x : t.fll_parameters())
       p.push_back(number_json(x));
@@ -87,7 +91,10 @@ class reader {
     return j;
   }
 
-  std::vector<term> terms(const json& obj, const std::string& path) const {
+  /// A Function term reads the variables listed before its own (see fuzzy/fll.cpp).
+  std::vector<term> terms(const json& obj, const std::string& path,
+                          const std::vector<std::string>& inputs,
+                          const std::vector<std::string>& outputs) const {
     std::vector<term> out;
     const json* list = optional_field(obj, "terms");
     if (!list) return out;
@@ -100,6 +107,16 @@ class reader {
       const std::string type = string(field(t, "type", tp), join_path(tp, "type"));
       const auto kind = parse_term_kind(type);
       if (!kind) fail(join_path(tp, "type"), "unknown term type '" + type + "'");
+      if (*kind == term_kind::function) {
+        const std::string fp = join_path(tp, "formula");
+        const std::string text = string(field(t, "formula", tp), fp);
+        try {
+          out.emplace_back(name, formula(text, inputs, outputs));
+        } catch (const std::invalid_argument& e) {
+          fail(fp, "term '" + name + "': bad Function formula '" + text + "': " + e.what());
+        }
+        continue;
+      }
       std::vector<double> parameters;
       const std::string pp = join_path(tp, "parameters");
       const json& p = array(field(t, "parameters", tp), pp);
@@ -115,7 +132,9 @@ class reader {
   }
 
   template <class Variable>
-  void common(Variable& v, const json& j, const std::string& path) const {
+  void common(Variable& v, const json& j, const std::string& path,
+              const std::vector<std::string>& inputs,
+              const std::vector<std::string>& outputs) const {
     v.name = string(field(j, "name", path), join_path(path, "name"));
     v.description = string_or(j, "description", path, "");
     v.enabled = boolean_or(j, "enabled", path, true);
@@ -125,7 +144,15 @@ class reader {
     v.minimum = number(r[0], join_path(rp, 0));
     v.maximum = number(r[1], join_path(rp, 1));
     v.lock_range = boolean_or(j, "lock_range", path, false);
-    v.terms = terms(j, path);
+    v.terms = terms(j, path, inputs, outputs);
+  }
+
+  template <class Variable>
+  static std::vector<std::string> names(const std::vector<Variable>& vs) {
+    std::vector<std::string> out;
+    for (const auto& v : vs)
+      out.push_back(v.name);
+    return out;
   }
 
   fuzzy::system read(const json& j) const {
@@ -138,10 +165,18 @@ class reader {
     fuzzy::system s;
     s.name = string_or(j, "name", "", "");
     s.description = string_or(j, "description", "", "");
+    // An input's Function term may read any output (its previous value), as in an FLL file
+    // where the outputs come first; an output's reads the inputs and the outputs before it.
+    std::vector<std::string> output_names;
+    if (const json* outs = optional_field(j, "outputs"); outs && outs->is_array())
+      for (const json& o : *outs)
+        if (const json* n = o.is_object() ? optional_field(o, "name") : nullptr;
+            n && n->is_string())
+          output_names.push_back(n->get<std::string>());
     const json& inputs = array(field(j, "inputs", ""), "inputs");
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       input_variable v;
-      common(v, inputs[i], join_path("inputs", i));
+      common(v, inputs[i], join_path("inputs", i), names(s.inputs), output_names);
       s.inputs.push_back(std::move(v));
     }
     const json& outputs = array(field(j, "outputs", ""), "outputs");
@@ -149,7 +184,7 @@ class reader {
       const std::string path = join_path("outputs", i);
       const json& o = outputs[i];
       output_variable v;
-      common(v, o, path);
+      common(v, o, path, names(s.inputs), names(s.outputs));
       if (const json* a = optional_field(o, "aggregation")) {
         if (a->is_null()) {
           v.aggregation.reset();

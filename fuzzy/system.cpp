@@ -31,6 +31,27 @@ void check_variable(const Variable& v, const std::string& where) {
   }
 }
 
+// A formula refers to variables by position; a system edited after it was read must still have
+// them there.
+template <class Variable>
+void check_formulas(const Variable& v, const system& s, const std::string& where) {
+  for (const auto& t : v.terms) {
+    const formula* f = t.function_formula();
+    if (!f) continue;
+    for (const formula_variable& r : f->variables()) {
+      using src = formula_variable::source;
+      const bool ok =
+          r.from == src::x ||
+          (r.from == src::input && r.index < s.inputs.size() && s.inputs[r.index].name == r.name) ||
+          (r.from == src::output && r.index < s.outputs.size() &&
+           s.outputs[r.index].name == r.name);
+      if (!ok)
+        throw input_error(where, "term '" + t.name() + "': the formula '" + f->text() +
+                                     "' reads '" + r.name + "', which is not that variable");
+    }
+  }
+}
+
 bool has_operator(const rule& r, condition_token::type kind) {
   for (const auto& t : r.condition)
     if (t.kind == kind) return true;
@@ -64,11 +85,13 @@ void validate(const system& s) {
   for (const auto& v : s.inputs) {
     const std::string where = "InputVariable " + v.name;
     check_variable(v, where);
+    check_formulas(v, s, where);
     if (!names.insert(v.name).second) throw input_error(where, "variable defined twice");
   }
   for (const auto& v : s.outputs) {
     const std::string where = "OutputVariable " + v.name;
     check_variable(v, where);
+    check_formulas(v, s, where);
     if (!names.insert(v.name).second) throw input_error(where, "variable defined twice");
     if (v.terms.empty()) throw input_error(where, "an output variable needs at least one term");
     if (!v.defuzz) throw input_error(where, "defuzzifier: an output variable needs one");

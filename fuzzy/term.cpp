@@ -17,7 +17,7 @@ struct kind_info {
   int required;  ///< -1: any count (Discrete pairs, Linear)
 };
 
-constexpr std::array<kind_info, 19> kinds{{
+constexpr std::array<kind_info, 20> kinds{{
     {term_kind::triangle, "Triangle", 3},
     {term_kind::trapezoid, "Trapezoid", 4},
     {term_kind::rectangle, "Rectangle", 2},
@@ -37,10 +37,11 @@ constexpr std::array<kind_info, 19> kinds{{
     {term_kind::discrete, "Discrete", -1},
     {term_kind::constant, "Constant", 1},
     {term_kind::linear, "Linear", -1},
+    {term_kind::function, "Function", -1},
 }};
 
-constexpr std::array<term_kind, 19> kind_list = [] {
-  std::array<term_kind, 19> out{};
+constexpr std::array<term_kind, 20> kind_list = [] {
+  std::array<term_kind, 20> out{};
   for (std::size_t i = 0; i < kinds.size(); ++i)
     out[i] = kinds[i].kind;
   return out;
@@ -113,6 +114,8 @@ term::term(std::string name, term_kind kind, std::vector<double> parameters)
   const kind_info& k = info(kind);
   const std::size_t n = m_parameters.size();
   if (kind == term_kind::linear) return;
+  if (kind == term_kind::function)
+    throw std::invalid_argument("Function takes a formula, not numbers");
   if (kind == term_kind::discrete) {
     if (n < 2)
       throw std::invalid_argument("Discrete needs at least one pair 'x y', got " +
@@ -142,14 +145,22 @@ term::term(std::string name, term_kind kind, std::vector<double> parameters)
   }
 }
 
+term::term(std::string name, fuzzy::formula f)
+    : m_name(std::move(name)),
+      m_kind(term_kind::function),
+      m_parameters{},
+      m_formula(std::move(f)) {}
+
 std::vector<double> term::fll_parameters() const {
   std::vector<double> out = m_parameters;
-  if (m_kind != term_kind::constant && m_kind != term_kind::linear && !is_eq(m_height, 1.0))
+  if (m_kind != term_kind::constant && m_kind != term_kind::linear &&
+      m_kind != term_kind::function && !is_eq(m_height, 1.0))
     out.push_back(m_height);
   return out;
 }
 
-double term::membership(double x, std::span<const double> inputs) const noexcept {
+double term::membership(double x, std::span<const double> inputs,
+                        std::span<const double> outputs) const noexcept {
   const auto& p = m_parameters;
   const double h = m_height;
   switch (m_kind) {
@@ -163,6 +174,8 @@ double term::membership(double x, std::span<const double> inputs) const noexcept
       if (p.size() > inputs.size()) result += p.back();
       return result;
     }
+    case term_kind::function:
+      return m_formula->evaluate(x, inputs, outputs);
     default:
       break;
   }
@@ -287,13 +300,14 @@ double term::membership(double x, std::span<const double> inputs) const noexcept
       return h * discrete_membership(p, x);
     case term_kind::constant:
     case term_kind::linear:
+    case term_kind::function:
       break;
   }
   return nan;
 }
 
-double term::tsukamoto(double w, double minimum, double maximum,
-                       std::span<const double> inputs) const noexcept {
+double term::tsukamoto(double w, double minimum, double maximum, std::span<const double> inputs,
+                       std::span<const double> outputs) const noexcept {
   const auto& p = m_parameters;
   switch (m_kind) {
     case term_kind::ramp:
@@ -318,7 +332,7 @@ double term::tsukamoto(double w, double minimum, double maximum,
     case term_kind::concave:
       return (p[0] - p[1]) / membership(w) + 2 * p[1] - p[0];
     default:
-      return membership(w, inputs);
+      return membership(w, inputs, outputs);
   }
 }
 

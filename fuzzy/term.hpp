@@ -11,11 +11,15 @@
 //   PiShape bottomLeft topLeft topRight bottomRight    Spike center width
 //   Concave inflection end    Cosine center width      Discrete x1 y1 x2 y2 ... (sorted by x)
 //   Constant value            Linear c1 ... cN [c0]    (Takagi-Sugeno consequents)
+//   Function FORMULA          (fuzzy/formula.hpp; inputs and outputs, Takagi-Sugeno too)
 //
 // Every kind but Constant and Linear accepts one extra trailing parameter, the height. Vertices
 // are compared with fuzzylite's tolerance of 1e-6 (Triangle, Trapezoid, ...). Membership of NaN
 // is NaN. Constant and Linear ignore x; Linear is c1*v1 + ... + cN*vN (+ c0 when there is one
-// more coefficient than inputs), where v are the current input values of the engine.
+// more coefficient than inputs), where v are the current input values of the engine. Function
+// is its formula at x with the engine's current input and output values (an output's value is
+// the one it has when the membership is asked for: from this call once it is defuzzified, else
+// from the previous call), and takes no height.
 
 #include <cmath>
 #include <cstddef>
@@ -25,6 +29,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "fuzzy/formula.hpp"
 
 namespace gnp::fuzzy {
 
@@ -59,6 +65,7 @@ enum class term_kind {
   discrete,
   constant,
   linear,
+  function,
 };
 
 /// The FLL class name of a kind ("Triangle", "SigmoidProduct", ...).
@@ -99,6 +106,8 @@ class term {
   /// `std::invalid_argument` with a message saying how many parameters were expected when the
   /// count is wrong (the FLL and JSON readers turn it into an `input_error` with a location).
   term(std::string name, term_kind kind, std::vector<double> parameters);
+  /// A Function term.
+  term(std::string name, fuzzy::formula f);
 
   const std::string& name() const noexcept { return m_name; }
   void set_name(std::string name) { m_name = std::move(name); }
@@ -109,16 +118,27 @@ class term {
   /// Parameters as written in FLL: the shape parameters, then the height when it is not 1.
   std::vector<double> fll_parameters() const;
 
-  /// True for Linear, whose value depends on the engine's inputs rather than on x.
-  bool depends_on_inputs() const noexcept { return m_kind == term_kind::linear; }
+  /// The formula of a Function term, else null.
+  const fuzzy::formula* function_formula() const noexcept {
+    return m_formula ? &*m_formula : nullptr;
+  }
 
-  /// The membership degree of x. `inputs` are the engine's input values, used only by Linear.
-  double membership(double x, std::span<const double> inputs = {}) const noexcept;
+  /// True for Linear and Function, whose values depend on the engine's variables (and so cannot
+  /// be sampled once when compiling).
+  bool depends_on_inputs() const noexcept {
+    return m_kind == term_kind::linear || m_kind == term_kind::function;
+  }
+
+  /// The membership degree of x. `inputs` and `outputs` are the engine's current variable
+  /// values, used only by Linear (inputs) and Function (both).
+  double membership(double x, std::span<const double> inputs = {},
+                    std::span<const double> outputs = {}) const noexcept;
 
   /// fuzzylite's `Term::tsukamoto`: the value z whose membership is `degree`, for the monotonic
   /// kinds (Ramp, Sigmoid, SShape, ZShape, Concave); every other kind returns membership(degree).
   double tsukamoto(double degree, double minimum, double maximum,
-                   std::span<const double> inputs = {}) const noexcept;
+                   std::span<const double> inputs = {},
+                   std::span<const double> outputs = {}) const noexcept;
 
   friend bool operator==(const term&, const term&) = default;
 
@@ -127,6 +147,7 @@ class term {
   term_kind m_kind = term_kind::constant;
   std::vector<double> m_parameters{0.0};
   double m_height = 1.0;
+  std::optional<fuzzy::formula> m_formula;  ///< Function only
 };
 
 }  // namespace gnp::fuzzy

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohmann-json3-dev
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev)
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libmuparser-dev)
 # fuzzylite is the test and benchmark oracle only; clang-format checks the sources; Open MPI
 # builds and runs the MPI island transport (the main build does not need it); matplotlib draws
 # the report figures in the quick experiment-suite test; SciPy gives the reference values the

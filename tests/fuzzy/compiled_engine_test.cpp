@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/fll.hpp"
@@ -81,6 +82,33 @@ TEST(CompiledEngine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
   EXPECT_DOUBLE_EQ(out[0], 14.0);
   EXPECT_TRUE(std::isnan(out[1]));
   EXPECT_DOUBLE_EQ(out[2], 16.0);
+}
+
+TEST(CompiledEngine, SharedBetweenThreadsWithFunctionTermsGivesEachStateItsOwnOutputs) {
+  const fuzzy::system s = read_fll_file((test::data_dir() / "function_terms.fll").string());
+  const compiled_engine fast(s);
+  const auto rows = test::random_inputs(s, 400, 5);
+  auto run = [&](std::vector<double>& results) {
+    auto st = fast.make_state();
+    std::vector<double> out(fast.output_count());
+    for (const auto& row : rows) {
+      fast.process(st, row, out);
+      results.insert(results.end(), out.begin(), out.end());
+    }
+  };
+  std::vector<double> alone;
+  run(alone);
+  std::vector<std::vector<double>> results(3);
+  std::vector<std::thread> threads;
+  for (auto& r : results)
+    threads.emplace_back([&run, &r] { run(r); });
+  for (auto& t : threads)
+    t.join();
+  for (const auto& r : results) {
+    ASSERT_EQ(r.size(), alone.size());
+    for (std::size_t k = 0; k < r.size(); ++k)
+      ASSERT_TRUE(same(r[k], alone[k])) << k;
+  }
 }
 
 TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {

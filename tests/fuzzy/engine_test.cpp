@@ -107,6 +107,26 @@ TEST(Engine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
   EXPECT_EQ(e.activations(shaped)[0].degree, 0.5);
 }
 
+TEST(Engine, FunctionTermsReadInputsAndTheOutputsAsTheyStand) {
+  engine e(read_fll_file((test::data_dir() / "function_terms.fll").string()));
+  e.set_input("a", 1.0);
+  e.set_input("b", -0.5);
+  e.set_input("c", 0.5);
+  e.process();
+  // a is low to 0.8 (max(0, 1 - x / 5)), b is neg to 0.5 (Ramp): rule 1 at 0.5; b is not pos;
+  // a is not high nor mid: sugeno is lin alone, 2 a - b.
+  ASSERT_EQ(e.activations(e.output_index("sugeno")).size(), 1u);
+  EXPECT_EQ(e.activations(e.output_index("sugeno"))[0].degree, 0.5);
+  EXPECT_DOUBLE_EQ(e.output("sugeno"), 2.5);
+  // mixed is a WeightedSum of `flat` (2) at c is follows, (1 - c) since sugeno had a value (NaN
+  // equals NaN too), and of `back` at `b is near_a` and at `very` any_c (1), where back reads
+  // sugeno and shaped as they are after this call's defuzzification.
+  const double shaped = e.output("shaped");
+  const double back = 2.5 - shaped * 10 + 1;  // round(a) is 1
+  const double near_a = std::exp(-((-0.5 - 0.1) * (-0.5 - 0.1)) / 0.1);
+  EXPECT_NEAR(e.output("mixed"), near_a * back + 0.5 * 2.0 + 1.0 * back, 1e-12);
+}
+
 TEST(Engine, NamesInputsAndOutputs) {
   engine e(parse_fll(small_system));
   EXPECT_EQ(e.input_index("x"), 0u);

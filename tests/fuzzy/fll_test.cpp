@@ -116,6 +116,29 @@ TEST(Fll, ValidationErrorsNameTheFileAndThePart) {
             "bad.fll: InputVariable x: range: expected minimum <= maximum, got 1 0");
 }
 
+TEST(Fll, RefusesABadFormulaNamingTheLineAndTheTerm) {
+  EXPECT_EQ(error_of(header + "  term: f Function sin(x\n"),
+            "bad.fll:10: term 'f': bad Function formula 'sin(x': muParser: Missing parenthesis");
+  EXPECT_EQ(error_of(header + "  term: f Function ~x + zz\n"),
+            "bad.fll:10: term 'f': bad Function formula '~x + zz': unknown variable 'zz'");
+  EXPECT_EQ(error_of(header + "  term: f Function\n"),
+            "bad.fll:10: term 'f': expected a formula after 'Function'");
+}
+
+TEST(Fll, AFormulaSeesOnlyTheVariablesDeclaredBeforeItsOwn) {
+  // As fuzzylite's reader, which checks a formula before its variable joins the engine.
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: f Function x + y\n"
+                     "OutputVariable: y\n  term: c Constant 1\n"),
+            "bad.fll:3: term 'f': bad Function formula 'x + y': unknown variable 'y'");
+  EXPECT_EQ(error_of(header + "  term: f Function y * 2\n"),
+            "bad.fll:10: term 'f': bad Function formula 'y * 2': unknown variable 'y'");
+  const fuzzy::system s = parse_fll(header + "  term: f Function (x + 1) * x\n");
+  const term& f = s.outputs[0].terms[1];
+  ASSERT_NE(f.function_formula(), nullptr);
+  EXPECT_EQ(f.function_formula()->text(), "(x + 1) * x");
+  EXPECT_NE(write_fll(s).find("  term: f Function (x + 1) * x\n"), std::string::npos);
+}
+
 TEST(Fll, MissingFileIsAnInputError) {
   EXPECT_THROW(read_fll_file("/nonexistent/system.fll"), input_error);
 }

@@ -33,6 +33,25 @@ case "$msg" in
   *) echo "unexpected message: $msg"; exit 1 ;;
 esac
 
+# Function terms (inputs, Mamdani and Takagi-Sugeno outputs, chained outputs): same text too.
+fsys="$src/tests/data/fuzzy/function_terms.fll"
+"$gnp" fuzzy eval "$fsys" --grid 5 --out "$tmp/ours_f.fld"
+fuzzylite -i "$fsys" -of fld -values 5 -scope EachVariable -decimals 9 -o "$tmp/ref_f.fld" < /dev/null > /dev/null
+diff "$tmp/ours_f.fld" "$tmp/ref_f.fld" > /dev/null || {
+  echo "Function terms differ from fuzzylite"; diff "$tmp/ours_f.fld" "$tmp/ref_f.fld" | head; exit 1; }
+
+# A bad formula: status 2, file, line and term in the message.
+printf 'Engine: e\nInputVariable: x\n  range: 0 1\n  term: f Function sin(x\n' > "$tmp/badf.fll"
+set +e
+msg="$("$gnp" fuzzy eval "$tmp/badf.fll" 2>&1 > /dev/null)"
+status=$?
+set -e
+[ "$status" -eq 2 ] || { echo "bad formula exited with $status, expected 2"; exit 1; }
+case "$msg" in
+  *"badf.fll:4: term 'f': bad Function formula 'sin(x': muParser: Missing parenthesis"*) ;;
+  *) echo "unexpected message: $msg"; exit 1 ;;
+esac
+
 set +e
 "$gnp" fuzzy eval "$sys" --grid 0 > /dev/null 2>&1
 status=$?

@@ -35,6 +35,14 @@ TEST(JsonFormat, WritesTheDocumentedShape) {
   EXPECT_EQ(j.at("rule_blocks")[0].at("rules").size(), 35u);
 }
 
+TEST(JsonFormat, WritesAFunctionTermWithItsFormula) {
+  const fuzzy::system s = read_fll_file((test::data_dir() / "function_terms.fll").string());
+  const nlohmann::json j = to_json(s);
+  EXPECT_EQ(
+      j.at("inputs")[0].at("terms")[0],
+      (nlohmann::json{{"name", "low"}, {"type", "Function"}, {"formula", "max(0, 1 - x / 5)"}}));
+}
+
 TEST(JsonFormat, ErrorsNameTheField) {
   nlohmann::json j = to_json(read_fll_file((test::data_dir() / "ballpursuit_res100.fll").string()));
   auto message = [](const nlohmann::json& doc) {
@@ -58,6 +66,13 @@ TEST(JsonFormat, ErrorsNameTheField) {
   EXPECT_EQ(message(bad),
             "sys.json: rule_blocks[0].rules[3]: expected a hedge or a term of 'angle' after 'is', "
             "got 'NX'");
+  bad = j;
+  bad["inputs"][0]["terms"][1] = {{"name", "f"}, {"type", "Function"}, {"formula", "sin(x"}};
+  EXPECT_EQ(message(bad),
+            "sys.json: inputs[0].terms[1].formula: term 'f': bad Function formula 'sin(x': "
+            "muParser: Missing parenthesis");
+  bad["inputs"][0]["terms"][1].erase("formula");
+  EXPECT_EQ(message(bad), "sys.json: inputs[0].terms[1].formula: missing");
   bad = j;
   bad.erase("inputs");
   EXPECT_EQ(message(bad), "sys.json: inputs: missing");

@@ -9,7 +9,7 @@ namespace gnp::fuzzy {
 namespace {
 
 TEST(Term, EveryKindHasAnFllNameThatParsesBack) {
-  EXPECT_EQ(all_term_kinds().size(), 19u);
+  EXPECT_EQ(all_term_kinds().size(), 20u);
   for (const term_kind k : all_term_kinds())
     EXPECT_EQ(parse_term_kind(to_string(k)), k);
   EXPECT_FALSE(parse_term_kind("Triangel"));
@@ -63,6 +63,25 @@ TEST(Term, LinearIsADotProductWithAnOptionalConstant) {
   EXPECT_EQ(term("l", term_kind::linear, {3.0, 4.0, 10.0}).membership(0.0, inputs), 12.0);
   EXPECT_EQ(term("l", term_kind::linear, {3.0}).membership(0.0, inputs), 6.0);
   EXPECT_TRUE(term("l", term_kind::linear, {}).depends_on_inputs());
+}
+
+TEST(Term, FunctionIsItsFormulaOverXAndTheVariables) {
+  const std::vector<std::string> inputs{"a"}, outputs{"y"};
+  const term f("f", formula("x * a + y", inputs, outputs));
+  EXPECT_EQ(f.kind(), term_kind::function);
+  EXPECT_TRUE(f.depends_on_inputs());
+  ASSERT_NE(f.function_formula(), nullptr);
+  EXPECT_EQ(f.function_formula()->text(), "x * a + y");
+  EXPECT_TRUE(f.fll_parameters().empty());
+  const double in[1] = {2.0}, out[1] = {0.5};
+  EXPECT_EQ(f.membership(3.0, in, out), 6.5);
+  // Not a shape: NaN goes into the formula (and comes out of it here).
+  EXPECT_TRUE(std::isnan(f.membership(std::nan(""), in, out)));
+  EXPECT_EQ(f.tsukamoto(0.25, 0.0, 1.0, in, out), 1.0);
+  EXPECT_EQ(f, term("f", formula("x * a + y", inputs, outputs)));
+  EXPECT_FALSE(f == term("f", formula("x*a + y", inputs, outputs)));
+  EXPECT_EQ(term("l", term_kind::linear, {}).function_formula(), nullptr);
+  EXPECT_THROW(term("f", term_kind::function, {1.0}), std::invalid_argument);
 }
 
 TEST(Term, TsukamotoInvertsMonotonicTerms) {
