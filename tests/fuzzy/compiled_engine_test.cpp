@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <thread>
 
 #include "fuzzy/engine.hpp"
@@ -109,6 +110,28 @@ TEST(CompiledEngine, SharedBetweenThreadsWithFunctionTermsGivesEachStateItsOwnOu
     for (std::size_t k = 0; k < r.size(); ++k)
       ASSERT_TRUE(same(r[k], alone[k])) << k;
   }
+}
+
+std::vector<std::vector<double>> run_compiled(const fuzzy::system& s,
+                                              const std::vector<std::vector<double>>& rows) {
+  const compiled_engine fast(s);
+  auto st = fast.make_state();
+  std::vector<std::vector<double>> out;
+  for (const auto& row : rows) {
+    out.emplace_back(fast.output_count());
+    fast.process(st, row, out.back());
+  }
+  return out;
+}
+
+TEST(CompiledEngineOracle, FuzzylitesExampleSuiteMatchesOrIsRefusedByBoth) {
+  const auto examples = test::fuzzylite_examples();
+  if (examples.empty()) GTEST_SKIP() << "the fuzzylite package (its examples) is not installed";
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("compiled_suite");
+  for (const auto& line :
+       test::check_suite(examples, "/usr/share/doc/fuzzylite/examples", run_compiled, dir))
+    std::cout << "  example " << line << "\n";
 }
 
 TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "core/error.hpp"
 #include "fuzzy/fll.hpp"
@@ -65,6 +66,34 @@ TEST(EngineOracle, EverySystemMatchesFuzzyliteOnRandomRowsBeyondTheRanges) {
     const test::fld ref = test::fuzzylite_rows(path, rows, dir);
     expect_matches(e, rows, ref, path.filename().string() + " rows");
   }
+}
+
+std::vector<std::vector<double>> run_engine(const fuzzy::system& s,
+                                            const std::vector<std::vector<double>>& rows) {
+  engine e(s);
+  std::vector<std::vector<double>> out;
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      e.set_input(i, row[i]);
+    e.process();
+    out.emplace_back(e.output_count());
+    for (std::size_t o = 0; o < e.output_count(); ++o)
+      out.back()[o] = e.output(o);
+  }
+  return out;
+}
+
+TEST(EngineOracle, FuzzylitesExampleSuiteMatchesOrIsRefusedByBoth) {
+  const auto examples = test::fuzzylite_examples();
+  if (examples.empty()) GTEST_SKIP() << "the fuzzylite package (its examples) is not installed";
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("engine_suite");
+  for (const auto& line :
+       test::check_suite(examples, "/usr/share/doc/fuzzylite/examples", run_engine, dir))
+    std::cout << "  example " << line << "\n";
+  for (const auto& line :
+       test::check_suite(test::refused_systems(), test::data_dir(), run_engine, dir))
+    std::cout << "  case " << line << "\n";
 }
 
 const char* const small_system = R"(Engine: small

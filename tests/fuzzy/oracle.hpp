@@ -8,11 +8,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
+#include "fuzzy/fll.hpp"
 #include "fuzzy/number_text.hpp"
 #include "fuzzy/system.hpp"
 
@@ -177,6 +182,117 @@ inline ::testing::AssertionResult close(double ours, double reference, double ra
   return ::testing::AssertionFailure()
          << "expected " << format_number(reference) << ", got " << format_number(ours)
          << " (tolerance " << format_number(tolerance) << ")";
+}
+
+/// The example systems of the installed fuzzylite package (`dpkg -L fuzzylite`), sorted; empty
+/// when the package is not installed.
+inline std::vector<std::filesystem::path> fuzzylite_examples() {
+  const std::filesystem::path root = "/usr/share/doc/fuzzylite/examples";
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(root, ec)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root, ec))
+    if (e.path().extension() == ".fll") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Systems fuzzylite refuses to read (bad Function formulas); gnp must refuse them too.
+inline std::vector<std::filesystem::path> refused_systems() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(data_dir() / "refused"))
+    if (e.path().extension() == ".fll") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// fuzzylite's outputs on its `-values n` grid, or nothing when it refuses the system: its
+/// command then prints the error and exits with 0, writing no rows. `why` receives the error.
+inline std::optional<fld> fuzzylite_grid_or_refusal(const std::filesystem::path& fll, int n,
+                                                    const std::filesystem::path& dir,
+                                                    std::string& why) {
+  const auto out = dir / "suite.grid.fld";
+  const auto log = dir / "suite.log";
+  std::filesystem::remove(out);
+  const std::string cmd = "fuzzylite -i '" + fll.string() + "' -of fld -values " +
+                          std::to_string(n) + " -scope EachVariable -decimals 9 -o '" +
+                          out.string() + "' < /dev/null > '" + log.string() + "' 2>&1";
+  EXPECT_EQ(run(cmd), 0) << cmd;
+  std::ifstream in(log);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fld ref = read_fld(out);
+  if (text.find("error]") != std::string::npos || ref.rows.empty()) {
+    why = text.substr(0, text.find('\n'));
+    return std::nullopt;
+  }
+  return ref;
+}
+
+/// Evaluates rows in order (no restart, as fuzzylite's command) and returns the output rows.
+using evaluator = std::function<std::vector<std::vector<double>>(
+    const fuzzy::system&, const std::vector<std::vector<double>>&)>;
+
+/// Every system either matches fuzzylite on a grid of about `rows` points (within `close`) or
+/// is refused by fuzzylite and by gnp (an `input_error` when read). Returns one line per system
+/// with its outcome, and a last line with the counts; adds a failure for every other case.
+inline std::vector<std::string> check_suite(const std::vector<std::filesystem::path>& systems,
+                                            const std::filesystem::path& root,
+                                            const evaluator& evaluate,
+                                            const std::filesystem::path& dir, double rows = 300) {
+  std::vector<std::string> table;
+  int matches = 0, refused = 0, other = 0;
+  for (const auto& path : systems) {
+    const std::string name = std::filesystem::relative(path, root).string();
+    std::optional<fuzzy::system> sys;
+    std::string ours;
+    try {
+      sys = read_fll_file(path.string());
+    } catch (const input_error& e) {
+      ours = e.what();
+    }
+    const int n = sys ? grid_values(sys->inputs.size(), rows) : 3;
+    std::string theirs;
+    const std::optional<fld> ref = fuzzylite_grid_or_refusal(path, n, dir, theirs);
+    if (!sys || !ref) {
+      if (!sys && !ref) {
+        ++refused;
+        table.push_back(name + ": refused by both (gnp: " + ours + "; fuzzylite: " + theirs + ")");
+      } else {
+        ++other;
+        table.push_back(name + ": OTHER, refused by " + (sys ? "fuzzylite only" : "gnp only"));
+        ADD_FAILURE() << name << ": gnp " << (sys ? "reads it" : "refuses it: " + ours)
+                      << ", fuzzylite " << (ref ? "reads it" : "refuses it: " + theirs);
+      }
+      continue;
+    }
+    const auto input_rows = grid(*sys, n);
+    const std::size_t k = sys->inputs.size();
+    const auto outputs = evaluate(*sys, input_rows);
+    int failures = 0;
+    if (ref->rows.size() != input_rows.size()) {
+      ++failures;
+      ADD_FAILURE() << name << ": fuzzylite gave " << ref->rows.size() << " rows, expected "
+                    << input_rows.size();
+    }
+    for (std::size_t r = 0; r < input_rows.size() && r < ref->rows.size() && failures < 5; ++r)
+      for (std::size_t o = 0; o < sys->outputs.size(); ++o) {
+        const auto& v = sys->outputs[o];
+        const auto ok = close(outputs[r][o], ref->rows[r][k + o], v.maximum - v.minimum);
+        if (!ok && ++failures <= 5)
+          ADD_FAILURE() << name << " row " << r << " output " << v.name << ": " << ok.message();
+      }
+    if (failures == 0) {
+      ++matches;
+      table.push_back(name + ": matches (" + std::to_string(input_rows.size()) + " rows)");
+    } else {
+      ++other;
+      table.push_back(name + ": OTHER, differs from fuzzylite");
+    }
+  }
+  table.push_back(std::to_string(systems.size()) + " systems: " + std::to_string(matches) +
+                  " match, " + std::to_string(refused) + " refused by both, " +
+                  std::to_string(other) + " other");
+  return table;
 }
 
 }  // namespace gnp::fuzzy::test
