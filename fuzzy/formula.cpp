@@ -45,12 +45,12 @@ double logical_or(double a, double b) {
 double modulo(double a, double b) {
   return std::fmod(a, b);
 }
-double nan_max(double a, double b) {
+double max_ignoring_nan(double a, double b) {
   if (std::isnan(a)) return b;
   if (std::isnan(b)) return a;
   return a > b ? a : b;
 }
-double nan_min2(double a, double b) {
+double min_ignoring_nan(double a, double b) {
   if (std::isnan(a)) return b;
   if (std::isnan(b)) return a;
   return a < b ? a : b;
@@ -98,8 +98,8 @@ const auto binary_functions = std::to_array<binary_function>({
     {"gt", [](double a, double b) { return truth(is_gt(a, b)); }},
     {"le", [](double a, double b) { return truth(is_le(a, b)); }},
     {"lt", [](double a, double b) { return truth(is_lt(a, b)); }},
-    {"max", nan_max},
-    {"min", nan_min2},
+    {"max", max_ignoring_nan},
+    {"min", min_ignoring_nan},
     {"neq", [](double a, double b) { return truth(!is_eq(a, b)); }},
     {"pow", [](double a, double b) { return std::pow(a, b); }},
 });
@@ -313,16 +313,20 @@ formula::formula(std::string text, std::span<const std::string> inputs,
   m_parsed = std::move(p);
 }
 
+// A moved-from formula has nothing parsed: it reads as empty and evaluates to NaN.
 const std::string& formula::text() const noexcept {
-  return m_parsed->text;
+  static const std::string none;
+  return m_parsed ? m_parsed->text : none;
 }
 
 std::span<const formula_variable> formula::variables() const noexcept {
+  if (!m_parsed) return {};
   return m_parsed->variables;
 }
 
 double formula::evaluate(double x, std::span<const double> inputs,
                          std::span<const double> outputs) const noexcept {
+  if (!m_parsed) return nan;
   try {
     bound_parser& b = parser_for(m_parsed);
     for (std::size_t k = 0; k < b.values.size(); ++k) {

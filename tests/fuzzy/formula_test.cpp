@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace gnp::fuzzy {
@@ -92,6 +93,15 @@ TEST(Formula, RefusesWhatFuzzyliteRefusesSayingWhy) {
   EXPECT_EQ(refusal(""), "empty formula");
   // Not supported although fuzzylite takes it: a function without parentheses.
   EXPECT_EQ(refusal("sin 1"), "expected '(' after the function 'sin'");
+}
+
+TEST(Formula, AMovedFromFormulaIsEmptyAndEvaluatesToNan) {
+  formula f("x + 1", input_names, output_names);
+  const formula taken = std::move(f);
+  EXPECT_EQ(taken.evaluate(1.0, {}, {}), 2.0);
+  EXPECT_EQ(f.text(), "");  // NOLINT(bugprone-use-after-move): what is checked
+  EXPECT_TRUE(f.variables().empty());
+  EXPECT_TRUE(std::isnan(f.evaluate(1.0, {}, {})));
 }
 
 TEST(Formula, CopiesAndThreadsEvaluateIndependentlyAndAlike) {
