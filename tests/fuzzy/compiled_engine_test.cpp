@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
+#include <thread>
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/fll.hpp"
@@ -69,6 +71,67 @@ TEST(CompiledEngineOracle, EverySystemMatchesFuzzylite) {
             << "row " << r << " output " << s.outputs[o].name;
     }
   }
+}
+
+TEST(CompiledEngine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
+  const compiled_engine fast(read_fll_file((test::data_dir() / "hedged_conclusions.fll").string()));
+  auto st = fast.make_state();
+  const double in[2] = {5.0, 1.0};
+  double out[4];
+  fast.process(st, in, out);
+  // cheap, off (disabled), generous, shaped: see the interpreted engine's test.
+  EXPECT_DOUBLE_EQ(out[0], 14.0);
+  EXPECT_TRUE(std::isnan(out[1]));
+  EXPECT_DOUBLE_EQ(out[2], 16.0);
+}
+
+TEST(CompiledEngine, SharedBetweenThreadsWithFunctionTermsGivesEachStateItsOwnOutputs) {
+  const fuzzy::system s = read_fll_file((test::data_dir() / "function_terms.fll").string());
+  const compiled_engine fast(s);
+  const auto rows = test::random_inputs(s, 400, 5);
+  auto run = [&](std::vector<double>& results) {
+    auto st = fast.make_state();
+    std::vector<double> out(fast.output_count());
+    for (const auto& row : rows) {
+      fast.process(st, row, out);
+      results.insert(results.end(), out.begin(), out.end());
+    }
+  };
+  std::vector<double> alone;
+  run(alone);
+  std::vector<std::vector<double>> results(3);
+  std::vector<std::thread> threads;
+  for (auto& r : results)
+    threads.emplace_back([&run, &r] { run(r); });
+  for (auto& t : threads)
+    t.join();
+  for (const auto& r : results) {
+    ASSERT_EQ(r.size(), alone.size());
+    for (std::size_t k = 0; k < r.size(); ++k)
+      ASSERT_TRUE(same(r[k], alone[k])) << k;
+  }
+}
+
+std::vector<std::vector<double>> run_compiled(const fuzzy::system& s,
+                                              const std::vector<std::vector<double>>& rows) {
+  const compiled_engine fast(s);
+  auto st = fast.make_state();
+  std::vector<std::vector<double>> out;
+  for (const auto& row : rows) {
+    out.emplace_back(fast.output_count());
+    fast.process(st, row, out.back());
+  }
+  return out;
+}
+
+TEST(CompiledEngineOracle, FuzzylitesExampleSuiteMatchesOrIsRefusedByBoth) {
+  const auto examples = test::fuzzylite_examples();
+  if (examples.empty()) GTEST_SKIP() << "the fuzzylite package (its examples) is not installed";
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("compiled_suite");
+  for (const auto& line :
+       test::check_suite(examples, "/usr/share/doc/fuzzylite/examples", run_compiled, dir))
+    std::cout << "  example " << line << "\n";
 }
 
 TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {

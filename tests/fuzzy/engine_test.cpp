@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "core/error.hpp"
 #include "fuzzy/fll.hpp"
@@ -67,6 +68,34 @@ TEST(EngineOracle, EverySystemMatchesFuzzyliteOnRandomRowsBeyondTheRanges) {
   }
 }
 
+std::vector<std::vector<double>> run_engine(const fuzzy::system& s,
+                                            const std::vector<std::vector<double>>& rows) {
+  engine e(s);
+  std::vector<std::vector<double>> out;
+  for (const auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      e.set_input(i, row[i]);
+    e.process();
+    out.emplace_back(e.output_count());
+    for (std::size_t o = 0; o < e.output_count(); ++o)
+      out.back()[o] = e.output(o);
+  }
+  return out;
+}
+
+TEST(EngineOracle, FuzzylitesExampleSuiteMatchesOrIsRefusedByBoth) {
+  const auto examples = test::fuzzylite_examples();
+  if (examples.empty()) GTEST_SKIP() << "the fuzzylite package (its examples) is not installed";
+  ASSERT_TRUE(test::fuzzylite_available());
+  const auto dir = test::temp_dir("engine_suite");
+  for (const auto& line :
+       test::check_suite(examples, "/usr/share/doc/fuzzylite/examples", run_engine, dir))
+    std::cout << "  example " << line << "\n";
+  for (const auto& line :
+       test::check_suite(test::refused_systems(), test::data_dir(), run_engine, dir))
+    std::cout << "  case " << line << "\n";
+}
+
 const char* const small_system = R"(Engine: small
 InputVariable: x
   range: 0 10
@@ -87,6 +116,45 @@ RuleBlock:
   rule: if x is low then y is small
   rule: if x is high then y is large
 )";
+
+TEST(Engine, HedgesOfAConclusionCarryOnToTheFollowingConclusions) {
+  engine e(read_fll_file((test::data_dir() / "hedged_conclusions.fll").string()));
+  e.set_input("food", 5.0);
+  e.set_input("service", 1.0);
+  e.process();
+  // Rule 1 fires at 0.5: `cheap is very low` takes 0.25, the disabled `off is very low` is
+  // skipped hedge and all, and `generous is low` gets the 0.25 very left, not 0.5; rules 2 and 4
+  // fire at 0.5 with no hedge before generous. fuzzylite gives 14 and 16 (15 with 0.5).
+  const std::size_t generous = e.output_index("generous");
+  ASSERT_EQ(e.activations(generous).size(), 3u);
+  EXPECT_EQ(e.activations(generous)[0].degree, 0.25);
+  EXPECT_EQ(e.activations(generous)[1].degree, 0.5);
+  EXPECT_DOUBLE_EQ(e.output("cheap"), 14.0);
+  EXPECT_DOUBLE_EQ(e.output("generous"), 16.0);
+  // The Mamdani output's `somewhat low` starts from that 0.25 too: sqrt(0.25).
+  const std::size_t shaped = e.output_index("shaped");
+  EXPECT_EQ(e.activations(shaped)[0].degree, 0.5);
+}
+
+TEST(Engine, FunctionTermsReadInputsAndTheOutputsAsTheyStand) {
+  engine e(read_fll_file((test::data_dir() / "function_terms.fll").string()));
+  e.set_input("a", 1.0);
+  e.set_input("b", -0.5);
+  e.set_input("c", 0.5);
+  e.process();
+  // a is low to 0.8 (max(0, 1 - x / 5)), b is neg to 0.5 (Ramp): rule 1 at 0.5; b is not pos;
+  // a is not high nor mid: sugeno is lin alone, 2 a - b.
+  ASSERT_EQ(e.activations(e.output_index("sugeno")).size(), 1u);
+  EXPECT_EQ(e.activations(e.output_index("sugeno"))[0].degree, 0.5);
+  EXPECT_DOUBLE_EQ(e.output("sugeno"), 2.5);
+  // mixed is a WeightedSum of `flat` (2) at c is follows, (1 - c) since sugeno had a value (NaN
+  // equals NaN too), and of `back` at `b is near_a` and at `very` any_c (1), where back reads
+  // sugeno and shaped as they are after this call's defuzzification.
+  const double shaped = e.output("shaped");
+  const double back = 2.5 - shaped * 10 + 1;  // round(a) is 1
+  const double near_a = std::exp(-((-0.5 - 0.1) * (-0.5 - 0.1)) / 0.1);
+  EXPECT_NEAR(e.output("mixed"), near_a * back + 0.5 * 2.0 + 1.0 * back, 1e-12);
+}
 
 TEST(Engine, NamesInputsAndOutputs) {
   engine e(parse_fll(small_system));
