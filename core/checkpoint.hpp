@@ -21,12 +21,13 @@
 // as corrupt, set aside and an older checkpoint used, as for a truncated one. The checksum
 // guards against accidents and edits by hand, not against someone who recomputes it.
 //
-// A JSON checkpoint is written as text straight from the state (`append_checkpoint_text`), without
-// an intermediate nlohmann document: for a population of graphs the document's allocations, and
-// copying and freeing it, cost several times more than the text. The bytes are those of
-// `make_checkpoint(...).dump()`, the document CBOR checkpoints are encoded from; tests compare
-// the two.
+// A checkpoint is written straight from the state (`write_checkpoint`, as JSON text or CBOR),
+// without an intermediate nlohmann document: for a population of graphs the document's
+// allocations, and copying and freeing it, cost several times more than the bytes. The bytes are
+// those of `make_checkpoint(...).dump()` and of `to_cbor(make_checkpoint(...))`; tests compare
+// them.
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
@@ -37,6 +38,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/cbor_writer.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "core/stage.hpp"
@@ -147,11 +149,18 @@ nlohmann::json make_checkpoint(const engine_state<G>& s, std::size_t resume_stag
   return doc;
 }
 
-/// Writes an individual as `nlohmann::json(ind).dump()` would (core/individual.hpp), its genome
-/// through the genome's own `write_json` when it has one.
-template <Genome G>
-void write_json(json_writer& w, const individual<G>& ind) {
-  w.begin_object();
+/// Writes an individual as its document (core/individual.hpp) is written, in either format
+/// (`json_writer` or `cbor_writer`), its genome through the genome's own writer when it has one.
+template <class W, Genome G>
+void write_individual(W& w, const individual<G>& ind) {
+  // The document holds null for a non-finite number.
+  auto number_or_null = [&](double x) {
+    if (std::isfinite(x))
+      w.number(x);
+    else
+      w.null();
+  };
+  w.begin_object(8);
   w.key("birth_generation");
   w.number(ind.birth_generation);
   w.key("evaluated");
@@ -159,43 +168,67 @@ void write_json(json_writer& w, const individual<G>& ind) {
   w.key("evaluations");
   w.number(ind.evaluations);
   w.key("fitness");
-  w.number(ind.fitness);
+  number_or_null(ind.fitness);
   w.key("genome");
   write_value(w, ind.genome);
   w.key("id");
   w.number(ind.id);
   w.key("objectives");
-  w.begin_array();
+  w.begin_array(ind.objectives.size());
   for (const double o : ind.objectives)
-    w.number(o);
+    number_or_null(o);
   w.end_array();
   w.key("parents");
-  w.begin_array();
+  w.begin_array(ind.parents.size());
   for (const std::uint64_t p : ind.parents)
     w.number(p);
   w.end_array();
   w.end_object();
 }
 
-/// The `dump()` of the parts of a checkpoint that stay the same through a run (the config and
-/// the problem's state, which for trained nodes is megabytes of tables): a writer that keeps
-/// them writes them without building their text again for every checkpoint.
+template <Genome G>
+void write_json(json_writer& w, const individual<G>& ind) {
+  write_individual(w, ind);
+}
+template <Genome G>
+void write_cbor(cbor_writer& w, const individual<G>& ind) {
+  write_individual(w, ind);
+}
+
+/// The encoded parts of a checkpoint that stay the same through a run (the config and the
+/// problem's state, which for trained nodes is megabytes of tables), in the checkpoint's format:
+/// a writer that keeps them copies them instead of encoding them again for every checkpoint.
 struct checkpoint_constants {
   std::string config;
   std::string problem_state;
 };
 
-/// Appends `make_checkpoint(s, resume_stage, timing).dump()` to `out`, written directly (the keys
-/// in sorted order). With `constants` (those of `s`), their text is copied instead of dumped.
+/// The constants of `s` encoded as `format` ("json" or "cbor") encodes them.
 template <Genome G>
-void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
-                            const nlohmann::json& timing,
-                            const checkpoint_constants* constants = nullptr) {
-  json_writer w(out);
-  w.begin_object();
+checkpoint_constants encode_checkpoint_constants(const engine_state<G>& s,
+                                                 const std::string& format) {
+  checkpoint_constants c;
+  if (format == "cbor") {
+    cbor_writer(c.config).document(s.config);
+    cbor_writer(c.problem_state).document(s.problem_state);
+  } else {
+    c.config = s.config.dump();
+    c.problem_state = s.problem_state.dump();
+  }
+  return c;
+}
+
+/// Writes `make_checkpoint(s, resume_stage, timing)` through `w` (a `json_writer` or a
+/// `cbor_writer`) without building it, the keys in sorted order. With `constants` (those of
+/// `s`, in w's format), their bytes are copied instead of encoded.
+template <class W, Genome G>
+void write_checkpoint(W& w, const engine_state<G>& s, std::size_t resume_stage,
+                      const nlohmann::json& timing,
+                      const checkpoint_constants* constants = nullptr) {
+  w.begin_object(s.counters.empty() ? 16 : 17);
   w.key("best");
   if (s.best)
-    write_json(w, *s.best);
+    write_individual(w, *s.best);
   else
     w.null();
   w.key("config");
@@ -209,7 +242,7 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.string(checkpoint_checksum_placeholder());
   if (!s.counters.empty()) {
     w.key("counters");
-    w.begin_object();
+    w.begin_object(s.counters.size());
     for (const auto& [name, count] : s.counters) {
       w.key(name);
       w.number(count);
@@ -230,9 +263,9 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.key("next_id");
   w.number(s.next_id);
   w.key("population");
-  w.begin_array();
+  w.begin_array(s.pop.size());
   for (const auto& ind : s.pop)
-    write_json(w, ind);
+    write_individual(w, ind);
   w.end_array();
   w.key("problem_state");
   if (constants != nullptr)
@@ -252,18 +285,27 @@ void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::siz
   w.end_object();
 }
 
+/// Appends `make_checkpoint(s, resume_stage, timing).dump()` to `out` (see write_checkpoint).
+template <Genome G>
+void append_checkpoint_text(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
+                            const nlohmann::json& timing,
+                            const checkpoint_constants* constants = nullptr) {
+  json_writer w(out);
+  write_checkpoint(w, s, resume_stage, timing, constants);
+}
+
 /// Replaces `out` with the checkpoint file's bytes in `format`: "json", the text of
-/// `append_checkpoint_text` and a newline, or "cbor". `out` keeps its capacity, so a caller that
-/// reuses one buffer does not allocate and fault in megabytes of fresh memory every generation.
+/// `append_checkpoint_text` and a newline, or "cbor", the bytes of `to_cbor(make_checkpoint(...))`
+/// (both written without a document). `out` keeps its capacity, so a caller that reuses one
+/// buffer does not allocate and fault in megabytes of fresh memory every generation.
 template <Genome G>
 void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t resume_stage,
                        const nlohmann::json& timing, const std::string& format,
                        const checkpoint_constants* constants = nullptr) {
   out.clear();
   if (format == "cbor") {
-    const std::vector<std::uint8_t> bytes =
-        nlohmann::json::to_cbor(make_checkpoint(s, resume_stage, timing));
-    out.assign(bytes.begin(), bytes.end());
+    cbor_writer w(out);
+    write_checkpoint(w, s, resume_stage, timing, constants);
   } else {
     append_checkpoint_text(out, s, resume_stage, timing, constants);
     out += '\n';

@@ -69,6 +69,10 @@ class json_writer {
   void end_object() { close('}'); }
   void begin_array() { open('['); }
   void end_array() { close(']'); }
+  /// With the element count, which `cbor_writer` needs and text does not: one template can
+  /// write a value in both formats.
+  void begin_object(std::size_t) { begin_object(); }
+  void begin_array(std::size_t) { begin_array(); }
   /// The key of the next value; keys of one object must come in ascending order.
   void key(std::string_view k);
 

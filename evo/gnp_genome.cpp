@@ -118,21 +118,25 @@ void to_json(nlohmann::json& j, const gnp_genome& g) {
   j["nodes"] = std::move(nodes);
 }
 
-void write_json(json_writer& w, const gnp_genome& g) {
-  w.begin_object();
+namespace {
+
+// The document of to_json above, written in either format.
+template <class W>
+void write_genome(W& w, const gnp_genome& g) {
+  w.begin_object(1);
   w.key("nodes");
-  w.begin_array();
+  w.begin_array(g.nodes.size());
   for (const auto& node : g.nodes) {
-    w.begin_array();
+    w.begin_array(3);
     w.string(to_string(node.type));
     w.number(node.time_delay);
-    w.begin_array();
+    w.begin_array(node.subs.size());
     for (const auto& s : node.subs) {
-      w.begin_array();
+      w.begin_array(4);
       w.string(s.function);
       w.number(s.param);
       w.number(s.q);
-      w.begin_array();
+      w.begin_array(s.connections.size());
       for (const std::uint32_t c : s.connections)
         w.number(c);
       w.end_array();
@@ -143,6 +147,16 @@ void write_json(json_writer& w, const gnp_genome& g) {
   }
   w.end_array();
   w.end_object();
+}
+
+}  // namespace
+
+void write_json(json_writer& w, const gnp_genome& g) {
+  write_genome(w, g);
+}
+
+void write_cbor(cbor_writer& w, const gnp_genome& g) {
+  write_genome(w, g);
 }
 
 namespace {

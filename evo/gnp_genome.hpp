@@ -36,6 +36,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/cbor_writer.hpp"
 #include "core/genome.hpp"
 #include "core/json_io.hpp"
 
@@ -87,6 +88,8 @@ void validate_structure(const gnp_genome& g);
 void to_json(nlohmann::json& j, const gnp_genome& g);
 /// The bytes of `nlohmann::json(g).dump()`, written without building the document (checkpoints).
 void write_json(json_writer& w, const gnp_genome& g);
+/// The bytes of `to_cbor(nlohmann::json(g))`, without the document (checkpoints).
+void write_cbor(cbor_writer& w, const gnp_genome& g);
 /// Parses either form above, and validates the structure; throws gnp::input_error naming the field.
 void from_json(const nlohmann::json& j, gnp_genome& g);
 

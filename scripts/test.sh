@@ -58,9 +58,10 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
 stage "thread build"
 configure build/tsan "${sanitizer_flags[@]}" -DGNP_SANITIZE=thread
 # Only what the thread tests run: the command and the test binaries with Parallel or Threads
-# suites (tests/{core,control,fitness,sim,soccer}); the rest is covered by the two builds above.
+# suites (tests/{core,control,fitness,fuzzy,sim,soccer}); the rest is covered by the two builds
+# above.
 cmake --build build/tsan -j "$jobs" --target gnp gnp_core_tests gnp_control_tests \
-  gnp_fitness_tests gnp_sim_tests gnp_soccer_tests
+  gnp_fitness_tests gnp_fuzzy_tests gnp_sim_tests gnp_soccer_tests
 stage "thread tests"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'

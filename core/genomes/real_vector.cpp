@@ -18,14 +18,25 @@ void to_json(nlohmann::json& j, const real_vector& g) {
   j = {{"values", g.values}};
 }
 
-void write_json(json_writer& w, const real_vector& g) {
-  w.begin_object();
+namespace {
+template <class W>
+void write_genome(W& w, const real_vector& g) {
+  w.begin_object(1);
   w.key("values");
-  w.begin_array();
+  w.begin_array(g.values.size());
   for (const double v : g.values)
     w.number(v);
   w.end_array();
   w.end_object();
+}
+}  // namespace
+
+void write_json(json_writer& w, const real_vector& g) {
+  write_genome(w, g);
+}
+
+void write_cbor(cbor_writer& w, const real_vector& g) {
+  write_genome(w, g);
 }
 
 void from_json(const nlohmann::json& j, real_vector& g) {

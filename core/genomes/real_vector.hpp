@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/cbor_writer.hpp"
 #include "core/genome.hpp"
 #include "core/json_io.hpp"
 #include "core/schema.hpp"
@@ -32,6 +33,8 @@ std::uint64_t genome_hash(const real_vector& g) noexcept;
 void to_json(nlohmann::json& j, const real_vector& g);
 /// The bytes of `nlohmann::json(g).dump()`, without the document (checkpoints).
 void write_json(json_writer& w, const real_vector& g);
+/// The bytes of `to_cbor(nlohmann::json(g))`, without the document (checkpoints).
+void write_cbor(cbor_writer& w, const real_vector& g);
 void from_json(const nlohmann::json& j, real_vector& g);
 
 class real_vector_space {

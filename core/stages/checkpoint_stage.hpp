@@ -95,8 +95,8 @@ class checkpoint_stage final : public stage<G> {
     long long written_at_unix = 0;
     std::filesystem::path dir;
     std::string bytes;  ///< the encoded checkpoint (the writer's)
-    /// The text of the constants, dumped by the writer the first time it encodes this snapshot
-    /// after they were copied; empty until then.
+    /// The constants encoded in the checkpoint's format, by the writer the first time it
+    /// encodes this snapshot after they were copied.
     checkpoint_constants constants;
     bool constants_dumped = false;
   };
@@ -204,8 +204,7 @@ class checkpoint_stage final : public stage<G> {
       timing["elapsed_seconds"] = snap->elapsed_seconds;
       timing["written_at_unix"] = snap->written_at_unix;
       if (!snap->constants_dumped) {
-        snap->constants.config = snap->state.config.dump();
-        snap->constants.problem_state = snap->state.problem_state.dump();
+        snap->constants = encode_checkpoint_constants(snap->state, m_policy->format);
         snap->constants_dumped = true;
       }
       encode_checkpoint(snap->bytes, snap->state, m_resume_stage, timing, m_policy->format,

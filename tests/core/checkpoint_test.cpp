@@ -1,6 +1,7 @@
 #include "core/checkpoint.hpp"
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -210,6 +211,32 @@ TEST(Checkpoint, TextEqualsTheDocument) {
   text.clear();
   append_checkpoint_text(text, t, 0, timing);
   EXPECT_EQ(text, make_checkpoint(t, 0, timing).dump());
+}
+
+std::string cbor_of(const nlohmann::json& j) {
+  const std::vector<std::uint8_t> bytes = nlohmann::json::to_cbor(j);
+  return {bytes.begin(), bytes.end()};
+}
+
+TEST(Checkpoint, CborWrittenDirectlyEqualsTheDocumentsEncoding) {
+  engine_state<real_vector> s = sample_state();
+  // Every integer head size and both float widths, negative numbers, infinities.
+  s.pop[0].genome.values = {0.5, -2.25, 1e-300, 3.4e38, -7.0, 0.1};
+  s.pop[1].genome.values = {std::numeric_limits<double>::infinity(), -0.0};
+  s.pop[2].id = 0xFFFFFFFFFFULL;
+  s.pop[3].parents = {0x17, 0x18, 0xFF, 0x100, 0xFFFF, 0x10000, 0xFFFFFFFFULL, 0x100000000ULL};
+  s.counters = {{"hill_climb.attempts", 300}, {"hill_climb.kept", 2}};
+  const nlohmann::json timing = {{"elapsed_seconds", 1.5}, {"stage_seconds", {{"vary", 0.25}}}};
+  std::string direct;
+  cbor_writer w(direct);
+  write_checkpoint(w, s, 2, timing);
+  EXPECT_EQ(direct, cbor_of(make_checkpoint(s, 2, timing)));
+  // The same bytes from the kept encoding of the run's constants.
+  const checkpoint_constants constants = encode_checkpoint_constants(s, "cbor");
+  std::string from_constants;
+  cbor_writer wc(from_constants);
+  write_checkpoint(wc, s, 2, timing, &constants);
+  EXPECT_EQ(from_constants, direct);
 }
 
 TEST(Checkpoint, TextRestoresTheSameState) {

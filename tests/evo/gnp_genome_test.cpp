@@ -88,6 +88,12 @@ TEST(GnpGenome, StreamedTextEqualsTheDocument) {
   write_json(w, g);
   EXPECT_EQ(text, nlohmann::json(g).dump());
   EXPECT_EQ(nlohmann::json::parse(text).get<gnp_genome>(), g);
+  // And CBOR, the bytes of the document's encoding.
+  std::string bytes;
+  cbor_writer c(bytes);
+  write_cbor(c, g);
+  const std::vector<std::uint8_t> expected = nlohmann::json::to_cbor(nlohmann::json(g));
+  EXPECT_EQ(bytes, std::string(expected.begin(), expected.end()));
 }
 
 TEST(GnpGenome, RandomGenomesRoundTripExactly) {
