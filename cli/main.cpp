@@ -32,7 +32,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One clear line and status 2, like every other bad input.
-    std::cerr << "gnp: error: " << e.what() << "\nRun with --help for more information.\n";
+    // The message may echo a flag's value, of any size and any bytes: cut like input_error's.
+    std::cerr << "gnp: error: " << gnp::excerpt(e.what(), gnp::input_error::max_detail)
+              << "\nRun with --help for more information.\n";
     return gnp::cli::exit_bad_input;
   }
 
@@ -43,7 +45,9 @@ int main(int argc, char** argv) {
     std::cerr << "gnp: error: " << e.what() << "\n";
     return gnp::cli::exit_bad_input;
   } catch (const std::exception& e) {
-    std::cerr << "gnp: failed: " << e.what() << "\n";
+    // A failure's message may carry input too (a file name, a value a library quotes).
+    std::cerr << "gnp: failed: " << gnp::excerpt(e.what(), 2 * gnp::input_error::max_detail)
+              << "\n";
     return gnp::cli::exit_failure;
   }
   return gnp::cli::exit_failure;

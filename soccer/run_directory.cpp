@@ -139,7 +139,8 @@ soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std
       throw input_error("problem.id",
                         "not the soccer problem: " + x.config.at("problem").at("id").dump());
   } catch (const input_error& e) {
-    throw e.nested(where);
+    // `where` is a file: `FILE: field`, never `FILE.field`.
+    throw e.in_file(where);
   }
   return x;
 }

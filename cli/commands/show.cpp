@@ -40,7 +40,7 @@ evo::gnp_genome genome_of(const nlohmann::json& doc, const std::string& where) {
   try {
     return g->get<evo::gnp_genome>();
   } catch (const input_error& e) {
-    throw e.nested(path.empty() ? where : where + ": " + path);
+    throw path.empty() ? e.in_file(where) : e.nested(where + ": " + path);
   }
 }
 
@@ -63,7 +63,7 @@ int show(const show_options& o) {
     try {
       x.space->validate(g);
     } catch (const input_error& e) {
-      throw e.nested(o.file);
+      throw e.in_file(o.file);
     }
     soccer::soccer_run_options ro;
     ro.learning = false;

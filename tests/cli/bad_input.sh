@@ -52,6 +52,10 @@ mk longkey 'c["k" * 3000000] = 1'
 out=$("$GNP" config validate longkey.json 2>&1 || true)
 [[ ${#out} -lt 600 && $out == *"bytes in all): unknown key"* ]] ||
   fail "a 3 MB unknown key was not cut: ${out:0:200}..."
+# A flag's value of any size is cut too (the command-line parser quotes it).
+out=$("$GNP" run --config "$SRC/configs/rastrigin.json" --threads "$(printf 'x%.0s' {1..100000})" \
+  --out x 2>&1 || true)
+[[ ${#out} -lt 800 && $out == *"--threads"* ]] || fail "a 100 kB flag value was not cut: ${out:0:200}..."
 # Sizes that could not be met are refused where they enter.
 mk longepisode 'c.update({"genome": {"id": "gnp"}, "problem": {"id": "soccer", "params": {"episode": {"steps": 10**12}}}}); c.pop("pipeline")'
 expect_bad_input "longepisode.json: problem.params.episode.steps: must be <= 1e+07" \
