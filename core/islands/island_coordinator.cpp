@@ -59,8 +59,11 @@ std::vector<stop_vote> island_coordinator::exchange(const stop_vote& mine,
 void island_coordinator::write_pending_manifest() {
   if (!m_pending) return;
   if (m_link.index() == 0) {
-    // A manifest that exists already (the one a resume started from) has the same content.
-    if (!std::filesystem::exists(m_run / "checkpoints" / manifest_file_name(*m_pending)))
+    // The manifest a resume started from stays as it is (it holds the migrations of its
+    // generation, which the resumed run did not redo); one a resume passed over because it was
+    // changed after it was written is replaced by what the run computed.
+    const auto file = m_run / "checkpoints" / manifest_file_name(*m_pending);
+    if (!std::filesystem::exists(file) || !manifest_is_sealed(file))
       write_manifest(m_run, *m_pending, m_link.count(), m_hash, m_format, m_pending_records);
   }
   // No island starts the next checkpoint (whose retention may remove the files an older

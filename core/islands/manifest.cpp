@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/checkpoint.hpp"
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
@@ -55,11 +56,11 @@ void write_manifest(const std::filesystem::path& run, std::uint64_t generation, 
     files.push_back(
         std::filesystem::relative(island_file(run, i, generation, checkpoint_format), run)
             .generic_string());
-  const nlohmann::json doc = {
-      {"format", island_manifest_format}, {"version", island_manifest_version},
-      {"generation", generation},         {"islands", islands},
-      {"config_sha256", config_hash},     {"files", files},
-      {"migrations", migrations}};
+  nlohmann::json doc = {{"format", island_manifest_format}, {"version", island_manifest_version},
+                        {"generation", generation},         {"islands", islands},
+                        {"config_sha256", config_hash},     {"files", files},
+                        {"migrations", migrations}};
+  seal_document(doc);
   std::filesystem::create_directories(run / "checkpoints");
   write_file_atomic(run / "checkpoints" / manifest_file_name(generation), dump_pretty(doc));
   for (const auto& [g, path] : list_manifests(run)) {
@@ -68,6 +69,17 @@ void write_manifest(const std::filesystem::path& run, std::uint64_t generation, 
     for (std::size_t i = 0; i < islands && complete; ++i)
       complete = std::filesystem::exists(island_file(run, i, g, checkpoint_format));
     if (!complete) std::filesystem::remove(path);
+  }
+}
+
+bool manifest_is_sealed(const std::filesystem::path& file) {
+  try {
+    const nlohmann::json m = read_document(file);
+    if (m.value("version", 0) < 2) return true;
+    check_document_seal(m, file.string());
+    return true;
+  } catch (const std::exception&) {
+    return false;
   }
 }
 
@@ -88,11 +100,24 @@ island_resume_point find_resume_point(const std::filesystem::path& run, std::siz
     if (!m.contains("format") || m.at("format") != island_manifest_format)
       throw input_error(path.string() + ": format",
                         std::string("expected \"") + island_manifest_format + "\"");
-    if (!m.contains("version") || m.at("version") != island_manifest_version)
+    const bool known_version = m.contains("version") && m.at("version").is_number_integer() &&
+                               m.at("version").get<int>() >= 1 &&
+                               m.at("version").get<int>() <= island_manifest_version;
+    if (!known_version)
       throw input_error(path.string() + ": version",
-                        "this gnp reads manifest version " +
+                        "this gnp reads manifest versions 1 to " +
                             std::to_string(island_manifest_version) + ", got " +
                             (m.contains("version") ? m.at("version").dump() : "nothing"));
+    // Version 2 carries a checksum: a manifest changed after it was written is passed over, as
+    // one naming a corrupt checkpoint is.
+    if (m.at("version").get<int>() >= 2) {
+      try {
+        check_document_seal(m, path.filename().string());
+      } catch (const input_error& e) {
+        if (log) *log << "gnp: skipping " << path.string() << ": " << e.detail() << "\n";
+        continue;
+      }
+    }
     const auto count = m.at("islands").get<std::size_t>();
     if (count != islands)
       throw input_error(path.string() + ": islands",

@@ -24,7 +24,8 @@
 namespace gnp {
 
 inline constexpr const char* island_manifest_format = "gnp-island-manifest";
-inline constexpr int island_manifest_version = 1;
+/// Version 2 adds `content_sha256` (core/document_seal.hpp); version 1 manifests still read.
+inline constexpr int island_manifest_version = 2;
 
 std::filesystem::path island_directory(const std::filesystem::path& run, std::size_t index);
 
@@ -40,6 +41,10 @@ std::vector<std::pair<std::uint64_t, std::filesystem::path>> list_manifests(
 void write_manifest(const std::filesystem::path& run, std::uint64_t generation, std::size_t islands,
                     const std::string& config_hash, const std::string& checkpoint_format,
                     const nlohmann::json& migrations);
+
+/// Whether `file` reads as a manifest whose content matches its checksum (version 1 manifests,
+/// which have none, count as sealed).
+bool manifest_is_sealed(const std::filesystem::path& file);
 
 /// The point a resume continues from: the manifest and every island's checkpoint document.
 struct island_resume_point {

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <filesystem>
 
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "core/checkpoint.hpp"
@@ -145,6 +147,28 @@ TEST(IslandsParallel, ResumeEqualsUninterruptedRun) {
   expect_same_run(full, part, 3, true);
   // Another island count is refused.
   EXPECT_THROW(resume_islands_in_process(resolved, request_for(part, 1), 2), input_error);
+}
+
+TEST(IslandsParallel, AManifestChangedAfterItWasWrittenIsPassedOverForAnOlderOne) {
+  const nlohmann::json islands = {{"count", 2}, {"migration_interval", 2}};
+  const auto full = fresh_islands_dir("seal_full"), part = fresh_islands_dir("seal_part");
+  ASSERT_EQ(run_islands_in(full, config(6, islands), 1), 0);
+  ASSERT_EQ(run_islands_in(part, config(4, islands), 1), 0);
+  // The newest manifest with one value changed by hand: its checksum no longer matches.
+  const auto newest = list_manifests(part).back().second;
+  nlohmann::json m = read_document(newest);
+  EXPECT_TRUE(m.contains("content_sha256"));
+  m["migrations"] = nlohmann::json::array({nullptr, nullptr});
+  write_file_atomic(newest, dump_pretty(m));
+  std::ostringstream log;
+  const auto resolved = resolve_config(config(6, islands));
+  const auto point = find_resume_point(part, 2, config_identity_hash(resolved), &log);
+  EXPECT_LT(point.generation, 3u);
+  EXPECT_NE(log.str().find("does not match its checksum"), std::string::npos) << log.str();
+  // Resumed from the older one, the run ends as the uninterrupted one.
+  write_file_atomic(part / "config.json", dump_pretty(resolved));
+  ASSERT_EQ(resume_islands_in_process(resolved, request_for(part, 1), 0), 0);
+  expect_same_run(full, part, 2, true);
 }
 
 TEST(IslandsParallel, BudgetCountsEveryIsland) {
