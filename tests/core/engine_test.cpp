@@ -16,24 +16,10 @@
 #include "core/genomes/real_vector.hpp"
 #include "core/json_io.hpp"
 #include "core/signals.hpp"
+#include "tests/allocation_counter.hpp"
 
 // Every allocation of the process is counted, so that a test can see what a generation costs.
-namespace {
-std::atomic<std::uint64_t> g_allocations{0};
-}  // namespace
-
-// Not inlined: GCC would see free() meet a pointer from operator new and warn of a mismatch.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+GNP_DEFINE_ALLOCATION_COUNTER()
 
 namespace gnp {
 namespace {
@@ -315,9 +301,9 @@ TEST(Engine, AGenerationAllocatesNothingPerIndividual) {
     auto count = [&](int generations) {
       raw["stop"]["generations"] = generations;
       const auto d = fresh_dir("allocations_" + std::to_string(population));
-      const std::uint64_t before = g_allocations.load();
+      const std::uint64_t before = gnp::test_support::allocations().load();
       EXPECT_EQ(run_in(d, raw, 1), 0);
-      return g_allocations.load() - before;
+      return gnp::test_support::allocations().load() - before;
     };
     const std::uint64_t short_run = count(20), long_run = count(220);
     return static_cast<double>(long_run - short_run) / 200.0;

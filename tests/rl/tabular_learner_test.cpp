@@ -14,24 +14,9 @@
 #include "rl/q_learning.hpp"
 #include "rl/sarsa.hpp"
 #include "rl/sarsa_lambda.hpp"
-#include "tests/rl/allocation_counter.hpp"
+#include "tests/allocation_counter.hpp"
 
-std::atomic<std::size_t>& gnp::rl::testing::allocations() {
-  static std::atomic<std::size_t> n{0};
-  return n;
-}
-
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  gnp::rl::testing::allocations().fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+GNP_DEFINE_ALLOCATION_COUNTER()
 
 namespace gnp::rl {
 namespace {
@@ -93,7 +78,7 @@ TEST(TabularLearner, ConstructorValidatesAndInitialises) {
 
 template <class Learner>
 std::size_t allocations_in_steps(Learner& l, rng& r) {
-  const std::size_t before = testing::allocations().load();
+  const std::size_t before = gnp::test_support::allocations().load();
   std::size_t s = 0, a = l.select_action(s, r);
   for (int i = 0; i < 1000; ++i) {
     const std::size_t s2 = r.below(6);
@@ -107,7 +92,7 @@ std::size_t allocations_in_steps(Learner& l, rng& r) {
     s = s2;
     a = a2;
   }
-  return testing::allocations().load() - before;
+  return gnp::test_support::allocations().load() - before;
 }
 
 TEST(TabularLearner, PerStepCallsDoNotAllocate) {
@@ -130,19 +115,19 @@ TEST(TabularLearner, PerStepCallsDoNotAllocate) {
 
   fuzzy_q_learning fql(3, {-1.0, 0.0, 1.0}, p);
   std::array<double, 3> w = {0.2, 0.5, 0.3};
-  const std::size_t before = testing::allocations().load();
+  const std::size_t before = gnp::test_support::allocations().load();
   for (int i = 0; i < 1000; ++i) {
     (void)fql.select(w, r);
     w = {r.uniform(), r.uniform(), 0.1};
     fql.update(r.uniform(), w);
   }
-  EXPECT_EQ(testing::allocations().load() - before, 0U);
+  EXPECT_EQ(gnp::test_support::allocations().load() - before, 0U);
   // The counter itself works.
-  const std::size_t probe = testing::allocations().load();
+  const std::size_t probe = gnp::test_support::allocations().load();
   static int* volatile escaped = nullptr;  // keeps the pair from being elided
   escaped = new int(1);
   delete escaped;
-  EXPECT_EQ(testing::allocations().load() - probe, 1U);
+  EXPECT_EQ(gnp::test_support::allocations().load() - probe, 1U);
 }
 
 }  // namespace
