@@ -81,7 +81,9 @@ double epsilon_schedule::value(std::uint64_t t) const noexcept {
 epsilon_schedule epsilon_schedule::parse(const json& j, const std::string& path) {
   if (!j.is_object()) throw input_error(path, "must be an object, got " + j.dump());
   static const char* const known[] = {"kind", "start", "end", "steps", "rate"};
-  for (const auto& [key, value] : j.items()) {
+  // Named, not a structured binding: clang before 16 cannot capture a binding in a lambda.
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
     if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
         std::end(known))
       throw input_error(join_path(path, key), "unknown key");

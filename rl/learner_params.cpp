@@ -36,7 +36,10 @@ learner_params learner_params::parse(const json& j, const std::string& path) {
   learner_params p;
   if (j.is_null()) return p;
   if (!j.is_object()) throw input_error(path, "must be an object, got " + j.dump());
-  for (const auto& [key, value] : j.items()) {
+  // Named, not a structured binding: clang before 16 cannot capture a binding in a lambda.
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const json& value = item.value();
     const std::string where = join_path(path, key);
     auto number = [&]() {
       if (!value.is_number()) throw input_error(where, "must be a number, got " + value.dump());
