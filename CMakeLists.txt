@@ -20,6 +20,13 @@ option(GNP_WERROR "Treat warnings as errors" OFF)
 option(GNP_WITH_MPI "Build the MPI island transport" OFF)
 option(GNP_UNITY_BUILD "Compile each target as one batch of its sources (faster clean builds)" OFF)
 set(GNP_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address,undefined' or 'thread'")
+# libFuzzer targets (fuzz/, docs/fuzzing.md): clang only, and built with AddressSanitizer and
+# UndefinedBehaviorSanitizer unless other sanitizers are asked for.
+option(GNP_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(GNP_BUILD_FUZZ AND NOT GNP_SANITIZE)
+  set(GNP_SANITIZE "address,undefined" CACHE STRING
+      "Sanitizers: empty, 'address,undefined' or 'thread'" FORCE)
+endif()
 
 include(cmake/gnp.cmake)
 
@@ -66,6 +73,9 @@ if(GNP_BUILD_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
     add_subdirectory(examples)
   endif()
+endif()
+if(GNP_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(GNP_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -12,6 +12,11 @@ if(GNP_SANITIZE)
                                                -fno-sanitize-recover=all)
   target_link_options(gnp_options INTERFACE -fsanitize=${GNP_SANITIZE})
 endif()
+# Fuzzing needs coverage feedback from the whole framework, not only from the fuzz targets; the
+# targets themselves link libFuzzer's driver (fuzz/CMakeLists.txt).
+if(GNP_BUILD_FUZZ)
+  target_compile_options(gnp_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 # Every folder is one OBJECT library, gnp_<folder>, declaring the folders it uses (DEPENDS).
 # Executables link the object libraries directly, with their whole dependency closure, so the

@@ -9,9 +9,11 @@ build_packages=(cmake g++ ninja-build pkg-config libeigen3-dev libtbb-dev nlohma
 # builds and runs the MPI island transport (the main build does not need it); matplotlib draws
 # the report figures in the quick experiment-suite test; SciPy gives the reference values the
 # hypothesis tests of compare/ are checked against; Chromium with its driver and Selenium open
-# `gnp replay` pages in the browser test (tests/replay/replay_browser.sh).
+# `gnp replay` pages in the browser test (tests/replay/replay_browser.sh); clang and its runtime
+# libraries (libFuzzer and the sanitizers, only recommended by clang) build the fuzz targets
+# (scripts/fuzz.sh).
 test_packages=(fuzzylite libfuzzylite-dev clang-format python3 libopenmpi-dev openmpi-bin
-  python3-matplotlib python3-scipy chromium chromium-driver python3-selenium)
+  python3-matplotlib python3-scipy chromium chromium-driver python3-selenium clang libclang-rt-dev)
 
 # The peer libraries of the throughput comparison (bench/peers/run.sh), only when asked.
 peers_packages=(g++ python3 libpagmo-dev python3-deap)

@@ -65,6 +65,11 @@ stage "thread tests"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
 
+stage "fuzz"
+# The libFuzzer targets (clang, AddressSanitizer, UndefinedBehaviorSanitizer): their kept
+# regression inputs, then 30 s of fuzzing each (docs/fuzzing.md).
+scripts/fuzz.sh
+
 stage "done"
 echo "== all test builds passed ($(date +%T)); wall time per stage:"
 printf '   %s\n' "${stage_times[@]}"

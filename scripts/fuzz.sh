@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz/, docs/fuzzing.md) with clang, AddressSanitizer and
+# UndefinedBehaviorSanitizer, replays the inputs kept under fuzz/regressions/TARGET/, then fuzzes
+# every target for SECONDS (default 30), two at a time, from its seed corpus, and prints the
+# seconds and executions of each. Fails if a regression input or the fuzzing finds a crash, a
+# sanitizer report, a leak or an exception other than gnp::input_error; the input that did it is
+# left in build/fuzz/artifacts/TARGET/.
+# Usage: scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+build=build/fuzz
+targets=(checkpoint config model fll_reader start_file)
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# -O1 with line tables, as the sanitizer builds of scripts/test.sh: fast to compile, exact traces.
+cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGNP_BUILD_FUZZ=ON -DGNP_WERROR=ON \
+  -DGNP_BUILD_TESTS=OFF -DGNP_BUILD_BENCH=OFF -DGNP_UNITY_BUILD=ON \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "${launcher[@]}" \
+  >/dev/null
+# Only the fuzz targets and the framework folders they link (not the command or the tests).
+cmake --build "$build" -j "$(nproc)" --target gnp_fuzz
+
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+status=0
+
+for t in "${targets[@]}"; do
+  shopt -s nullglob
+  kept=(fuzz/regressions/"$t"/*)
+  shopt -u nullglob
+  ((${#kept[@]})) || continue
+  echo "replaying ${#kept[@]} regression inputs of $t"
+  if ! "$build/fuzz/${t}_fuzz" "${kept[@]}" >"$build/fuzz/$t.replay.log" 2>&1; then
+    tail -n 40 "$build/fuzz/$t.replay.log"
+    echo "fuzz: a regression input of $t fails (log: $build/fuzz/$t.replay.log)"
+    status=1
+  fi
+done
+((status == 0)) || exit 1
+
+# The seeds: the shipped files of each kind, and small generated ones where none are shipped.
+seeds() {  # target
+  case $1 in
+    fll_reader) echo configs/fuzzy/*.fll tests/data/fuzzy/*.fll ;;
+    config) echo configs/*.json fuzz/corpus/config/* ;;
+    *) echo fuzz/corpus/"$1"/* ;;
+  esac
+}
+
+declare -A started pid_of
+run() {  # target
+  local t=$1 seed_dir=$build/fuzz/seeds/$1 corpus=$build/fuzz/corpus/$1
+  rm -rf "$seed_dir" "$corpus"
+  mkdir -p "$seed_dir" "$corpus" "$build/fuzz/artifacts/$t"
+  # shellcheck disable=SC2046
+  cp $(seeds "$t") "$seed_dir"/
+  started[$t]=$SECONDS
+  "$build/fuzz/${t}_fuzz" "$corpus" "$seed_dir" -max_total_time="$seconds" -timeout=60 \
+    -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$t/" \
+    >"$build/fuzz/$t.log" 2>&1 &
+  pid_of[$!]=$t
+}
+finished() {  # pid status
+  local t=${pid_of[$1]}
+  local runs
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz/$t.log" | tail -n 1)
+  printf '  %-12s %4d s %10s executions\n' "$t" $((SECONDS - started[$t])) "${runs:-?}"
+  if (($2 != 0)); then
+    tail -n 40 "$build/fuzz/$t.log"
+    echo "fuzz: $t found a problem (log: $build/fuzz/$t.log, input in $build/fuzz/artifacts/$t/)"
+    status=1
+  fi
+}
+
+echo "fuzzing each target for $seconds s, two at a time:"
+pending=("${targets[@]}")
+running=0
+while ((${#pending[@]} || running)); do
+  if ((${#pending[@]})) && ((running < 2)); then
+    run "${pending[0]}"
+    pending=("${pending[@]:1}")
+    running=$((running + 1))
+    continue
+  fi
+  done_status=0
+  wait -n -p done_pid || done_status=$?
+  running=$((running - 1))
+  finished "$done_pid" "$done_status"
+done
+exit "$status"
