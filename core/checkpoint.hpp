@@ -249,10 +249,26 @@ void encode_checkpoint(std::string& out, const engine_state<G>& s, std::size_t r
   seal_checkpoint(out, format);
 }
 
+/// Checks a genome read from a checkpoint against the run's space, for a space that can tell
+/// (`validate`): a GNP graph naming a node function its library lacks decodes, and would only
+/// fail when it is evaluated, as a runtime error in the middle of the resumed run.
+template <Genome G>
+void check_restored_genome(const engine_state<G>& s, const G& g) {
+  if constexpr (requires(const typename G::space_type& space) { space.validate(g); }) {
+    if (s.space == nullptr) return;
+    try {
+      s.space->validate(g);
+    } catch (const input_error& e) {
+      throw e.nested("genome");
+    }
+  }
+}
+
 /// Restores the evolving part of an engine state; returns the resume stage index. A version 1
 /// checkpoint holds the whole statistics history instead of the length of stats.csv: the file
 /// it implies goes to `version1_stats_csv` (unless null), which is left empty for version 2.
-/// Throws corrupt_checkpoint when a field is missing or malformed.
+/// Throws corrupt_checkpoint when a field is missing or malformed, or a genome does not fit the
+/// run's space.
 template <Genome G>
 std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
                                std::string* version1_stats_csv = nullptr) {
@@ -270,6 +286,7 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
     for (std::size_t i = 0; i < pop.size(); ++i) {
       try {
         s.pop.push_back(pop.at(i).get<individual<G>>());
+        check_restored_genome(s, s.pop.back().genome);
       } catch (const input_error& e) {
         // Which individual, not only which of its fields.
         throw corrupt_checkpoint(e.nested(join_path("population", i)).what());
@@ -281,7 +298,10 @@ std::size_t restore_checkpoint(const nlohmann::json& doc, engine_state<G>& s,
                                std::to_string(s.population_size));
     field = "best";
     s.best.reset();
-    if (!doc.at("best").is_null()) s.best = doc.at("best").get<individual<G>>();
+    if (!doc.at("best").is_null()) {
+      s.best = doc.at("best").get<individual<G>>();
+      check_restored_genome(s, s.best->genome);
+    }
     s.last_stats.reset();
     if (doc.contains("history")) {
       field = "history";
