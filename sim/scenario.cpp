@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/json_io.hpp"
 #include "core/schema.hpp"
 #include "sim/field.hpp"
 #include "sim/geometry.hpp"
@@ -144,8 +145,9 @@ start_state load_start_file(const std::string& file, const world_def& world) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw input_error(file, std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // Not only syntax errors: a number no double holds (1e400) is an out_of_range error.
+    throw input_error(file, "not valid JSON: " + json_error_text(e));
   }
   try {
     return start_from_json(j, world, "");
