@@ -51,6 +51,13 @@ real_vector_space::real_vector_space(std::size_t dimension, double lower, double
     throw input_error("upper", "must be greater than lower (" + std::to_string(lower) + ")");
 }
 
+void real_vector_space::validate(const real_vector& g) const {
+  if (g.values.size() != m_dimension)
+    throw input_error("values", "holds " + std::to_string(g.values.size()) +
+                                    " numbers, the space has dimension " +
+                                    std::to_string(m_dimension));
+}
+
 real_vector real_vector_space::random(rng& r) const {
   real_vector g;
   g.values.resize(m_dimension);

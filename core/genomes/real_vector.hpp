@@ -40,6 +40,9 @@ class real_vector_space {
   static const schema& param_schema();
 
   real_vector random(rng& r) const;
+  /// A genome from outside (a checkpoint) has the space's dimension; the operators and problems
+  /// index two vectors alike. Throws input_error at `values`.
+  void validate(const real_vector& g) const;
   std::size_t dimension() const noexcept { return m_dimension; }
   double lower() const noexcept { return m_lower; }
   double upper() const noexcept { return m_upper; }
