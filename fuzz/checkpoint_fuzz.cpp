@@ -67,8 +67,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t first = bytes.find_first_not_of(" \t\r\n");
   const bool cbor = first != std::string::npos && bytes[first] != '{';
   reseal(bytes, cbor);
-  const nlohmann::json doc = cbor ? nlohmann::json::from_cbor(bytes, true, false)
-                                  : nlohmann::json::parse(bytes, nullptr, false);
+  // The harness's own look at the document, for its config and generation; nlohmann throws
+  // for some CBOR (a declared length no array can have) even when asked not to.
+  nlohmann::json doc;
+  try {
+    doc = cbor ? nlohmann::json::from_cbor(bytes, true, false)
+               : nlohmann::json::parse(bytes, nullptr, false);
+  } catch (const nlohmann::json::exception&) {
+  }
   const std::uint64_t generation = doc.is_object() ? unsigned_or(doc, "generation", 0) : 0;
   const std::filesystem::path file =
       gnp::fuzz::input_file(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
@@ -91,8 +97,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       resolved["stop"]["generations"] = small_enough(resolved) ? generation + 2 : generation + 1;
       resolved["stop"]["max_seconds"] = 0;
       gnp::make_experiment(resolved)->resume(checkpoint, request);
-    } catch (const gnp::corrupt_checkpoint&) {
+    } catch (const gnp::corrupt_checkpoint& e) {
       // What resume sets aside, falling back to an older checkpoint.
+      gnp::fuzz::report_refusal(e.what());
     }
   });
   std::filesystem::remove(file);

@@ -37,15 +37,19 @@ inline std::filesystem::path input_file(const std::uint8_t* data, std::size_t si
   return file;
 }
 
-/// Runs `f`, treating an input_error as the expected outcome of bad input. With GNP_FUZZ_VERBOSE
-/// set, the refusal is printed: what a seed or a kept input reaches.
+/// With GNP_FUZZ_VERBOSE set, refusals are printed: what a seed or a kept input reaches.
+inline void report_refusal(const char* what) {
+  static const bool verbose = std::getenv("GNP_FUZZ_VERBOSE") != nullptr;
+  if (verbose) std::fprintf(stderr, "refused: %s\n", what);
+}
+
+/// Runs `f`, treating an input_error as the expected outcome of bad input.
 template <class F>
 void refusing(F&& f) {
-  static const bool verbose = std::getenv("GNP_FUZZ_VERBOSE") != nullptr;
   try {
     f();
   } catch (const gnp::input_error& e) {
-    if (verbose) std::fprintf(stderr, "refused: %s\n", e.what());
+    report_refusal(e.what());
   }
 }
 
