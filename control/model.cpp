@@ -1,5 +1,9 @@
 #include "control/model.hpp"
 
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
@@ -51,7 +55,22 @@ sim::controller_ptr model_controller(const nlohmann::json& model, const std::str
   return c;
 }
 
+namespace {
+// The model files being loaded on this thread, outermost first. A model whose controller is a
+// `model` naming a file already here would load itself until the stack overflows.
+thread_local std::vector<std::filesystem::path> loading;
+}  // namespace
+
 sim::controller_ptr load_model(const std::string& path, const std::string& mode) {
+  std::error_code ec;
+  std::filesystem::path file = std::filesystem::weakly_canonical(path, ec);
+  if (ec) file = path;
+  if (std::find(loading.begin(), loading.end(), file) != loading.end())
+    throw input_error(path, "the model loads itself (through `model` controllers)");
+  loading.push_back(file);
+  struct pop {
+    ~pop() { loading.pop_back(); }
+  } done;
   return model_controller(read_json_file(path), path, mode);
 }
 
