@@ -5,7 +5,7 @@
 # seconds and executions of each. Fails if a regression input or the fuzzing finds a crash, a
 # sanitizer report, a leak or an exception other than gnp::input_error; the input that did it is
 # left in build/fuzz/artifacts/TARGET/.
-# Usage: scripts/fuzz.sh [SECONDS]
+# Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -14,13 +14,18 @@ targets=(checkpoint config model fll_reader start_file)
 
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-# -O1 with line tables, as the sanitizer builds of scripts/test.sh: fast to compile, exact traces.
+build_start=$SECONDS
+# Line tables for exact traces. The stage's time is mostly the build, and -O0 compiles in about
+# two thirds of the time of -O1 (the sanitizer builds of scripts/test.sh), for a quarter to a
+# half of the executions; GNP_FUZZ_FLAGS="-O1 -g1" for long sessions.
+flags=${GNP_FUZZ_FLAGS:--O0 -g1}
 cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGNP_BUILD_FUZZ=ON -DGNP_WERROR=ON \
   -DGNP_BUILD_TESTS=OFF -DGNP_BUILD_BENCH=OFF -DGNP_UNITY_BUILD=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" "${launcher[@]}" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" "${launcher[@]}" \
   >/dev/null
 # Only the fuzz targets and the framework folders they link (not the command or the tests).
 cmake --build "$build" -j "$(nproc)" --target gnp_fuzz
+echo "fuzz targets built in $((SECONDS - build_start)) s"
 
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 status=0
@@ -73,6 +78,7 @@ finished() {  # pid status
   fi
 }
 
+fuzz_start=$SECONDS
 echo "fuzzing each target for $seconds s, two at a time:"
 pending=("${targets[@]}")
 running=0
@@ -88,4 +94,5 @@ while ((${#pending[@]} || running)); do
   running=$((running - 1))
   finished "$done_pid" "$done_status"
 done
+echo "fuzzed in $((SECONDS - fuzz_start)) s"
 exit "$status"
