@@ -9,8 +9,9 @@ nlohmann::json plugin_flag(const std::string& text, const std::string& flag) {
   if (text.empty() || text.front() != '{') return text;
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw input_error(flag, std::string("not a plug-in id or valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // Not only syntax errors: a number no double holds (1e400) is an out_of_range error.
+    throw input_error(flag, "not a plug-in id or valid JSON: " + json_error_text(e));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
@@ -16,6 +17,7 @@ nlohmann::json make_model(const nlohmann::json& controller_spec, const sim::cont
                       {"controller", controller_spec},
                       {"state", c.to_json()}};
   if (!training.is_null()) m["training"] = training;
+  seal_document(m);
   return m;
 }
 
@@ -29,8 +31,11 @@ sim::controller_ptr model_controller(const nlohmann::json& model, const std::str
   if (format == model.end() || *format != model_format)
     throw fail("format", std::string("expected \"") + model_format + "\"");
   const auto version = model.find("version");
-  if (version == model.end() || *version != model_version)
-    throw fail("version", "expected " + std::to_string(model_version));
+  if (version == model.end() || !version->is_number_integer() || version->get<int>() < 1 ||
+      version->get<int>() > model_version)
+    throw fail("version", "expected 1 to " + std::to_string(model_version));
+  // A model changed after it was written (a flipped digit of a table) is refused.
+  if (version->get<int>() >= 2) check_document_seal(model, where.empty() ? "model" : where);
   const auto spec = model.find("controller");
   if (spec == model.end()) throw fail("controller", "missing");
   nlohmann::json controller = *spec;

@@ -23,7 +23,9 @@
 namespace gnp::control {
 
 inline constexpr const char* model_format = "gnp.model";
-inline constexpr int model_version = 1;
+/// Version 2 adds `content_sha256` (core/document_seal.hpp), checked on load; version 1 models,
+/// which have none, still load.
+inline constexpr int model_version = 2;
 
 /// The model document of controller `c` built from `controller_spec` (a resolved plug-in
 /// reference), with `training` (may be null) attached.

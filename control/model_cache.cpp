@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "control/model.hpp"
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "core/sha256.hpp"
@@ -86,6 +87,7 @@ nlohmann::json cached_model(const train_config& config) {
            << config.steps << " steps, seed " << config.seed << ")" << std::flush;
   train_result r = train(config, config.seed);
   r.model["training"]["config_sha256"] = key;
+  seal_document(r.model);
   if (s.log != nullptr) {
     const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
     *s.log << ": " << dt.count() << " s\n";

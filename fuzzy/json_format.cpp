@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/json_io.hpp"
 #include "fuzzy/fll.hpp"
 #include "fuzzy/number_text.hpp"
 
@@ -363,8 +364,9 @@ fuzzy::system load_system(const std::string& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw input_error(path, std::string("invalid JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // Not only syntax errors: a number no double holds (1e400) is an out_of_range error.
+    throw input_error(path, "invalid JSON: " + json_error_text(e));
   }
   return system_from_json(j, path);
 }

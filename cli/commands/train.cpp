@@ -13,6 +13,7 @@
 
 #include "cli/command.hpp"
 #include "control/trainer.hpp"
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
@@ -55,6 +56,7 @@ int run_train(const train_options& o) {
     for (const auto& r : runs)
       summary.push_back({{"seed", r.seed}, {"curve", r.model.at("training").at("curve")}});
     model["training"]["runs"] = std::move(summary);
+    seal_document(model);
   }
   const std::filesystem::path out(o.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());

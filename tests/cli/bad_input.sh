@@ -52,6 +52,11 @@ mk longkey 'c["k" * 3000000] = 1'
 out=$("$GNP" config validate longkey.json 2>&1 || true)
 [[ ${#out} -lt 600 && $out == *"bytes in all): unknown key"* ]] ||
   fail "a 3 MB unknown key was not cut: ${out:0:200}..."
+# A number no double holds is bad input wherever JSON enters, not a library exception.
+expect_bad_input "--controller: not a plug-in id or valid JSON" \
+  "$GNP" eval --controller '{"id": "pursue", "params": {"speed": 1e400}}'
+printf '{"name": "x", "inputs": [{"name": "a", "range": [0, 1e400]}]}' >overflow_system.json
+expect_bad_input "overflow_system.json: invalid JSON" "$GNP" fuzzy eval overflow_system.json
 # A flag's value of any size is cut too (the command-line parser quotes it).
 out=$("$GNP" run --config "$SRC/configs/rastrigin.json" --threads "$(printf 'x%.0s' {1..100000})" \
   --out x 2>&1 || true)

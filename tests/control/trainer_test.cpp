@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/model.hpp"
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "test_util.hpp"
@@ -182,12 +183,30 @@ TEST(Model, LoadsTheTrainedControllerFromAFile) {
   EXPECT_THROW(model_controller(bad, "m.json"), input_error);
   bad = r.model;
   bad["state"]["q"]["values"][0].erase(0);
+  // Changed after it was written: its checksum says so before anything else is read.
+  try {
+    model_controller(bad, "m.json");
+    FAIL();
+  } catch (const input_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("m.json: content_sha256: the content does not match", 0),
+              0u)
+        << e.what();
+  }
+  // With the checksum made again, the table itself is checked.
+  seal_document(bad);
   try {
     model_controller(bad, "m.json");
     FAIL();
   } catch (const input_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("m.json: state.q", 0), 0u) << e.what();
   }
+  // A version 1 model, from before checksums, still loads.
+  nlohmann::json old = r.model;
+  old.erase("content_sha256");
+  old["version"] = 1;
+  EXPECT_EQ(model_controller(old, "old.json")->to_json(), r.controller->to_json());
+  old["version"] = 3;
+  EXPECT_THROW(model_controller(old, "old.json"), input_error);
 }
 
 }  // namespace
