@@ -18,6 +18,7 @@ foreach(source ${bench_sources})
     if(NOT GNP_FUZZYLITE_LIBRARY)
       message(FATAL_ERROR "libfuzzylite-dev is needed for gnp_bench_fuzzy (scripts/deps.sh test)")
     endif()
-    target_link_libraries(${exe} PRIVATE ${GNP_FUZZYLITE_LIBRARY})
+    # Eigen only for the comparison of its arrays with the engine's loop over the samples.
+    target_link_libraries(${exe} PRIVATE ${GNP_FUZZYLITE_LIBRARY} Eigen3::Eigen)
   endif()
 endforeach()

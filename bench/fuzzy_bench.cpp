@@ -6,10 +6,19 @@
 // Each iteration evaluates one input point; the points cycle through 4096 seeded uniform draws
 // over the input ranges. The `max_abs_diff` counter is the largest difference between our compiled
 // engine and fuzzylite over all those points.
+//
+// BM_aggregate_centroid_loop and BM_aggregate_centroid_eigen measure the output stage alone, the
+// Maximum of the Minimum-clipped output terms over the 100 centroid samples and the centroid,
+// for the clip degrees of the same points: with a plain loop summing the samples in order (what
+// the engine does, the bits of fuzzylite's sums), and with Eigen arrays (vectorised reductions,
+// which sum in another order: `bit_mismatch` is the share of points whose centroid differs in
+// any bit from the loop's, `max_abs_diff` the largest difference).
 
 #include <benchmark/benchmark.h>
 
 #include <fl/Headers.h>
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -111,6 +120,110 @@ void BM_gnp_interpreted_process(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_gnp_interpreted_process);
+
+constexpr int out_terms = 7;
+constexpr int samples = 100;
+
+/// The sampled output terms (rows), the sample points and, per point, each term's clip degree
+/// (the largest degree of the rules concluding it: Minimum conjunction, Maximum aggregation).
+struct output_stage {
+  std::vector<double> rows;  ///< out_terms x samples
+  std::vector<double> xs;    ///< samples
+  std::vector<double> clip;  ///< point_count x out_terms
+};
+
+const output_stage& stage() {
+  static const output_stage st = [] {
+    const auto system = gnp::fuzzy::read_fll_file(ballpursuit);
+    const auto points = seeded_points(system);
+    const auto& out = system.outputs[0];
+    output_stage r;
+    const double dx = (out.maximum - out.minimum) / samples;
+    for (int i = 0; i < samples; ++i)
+      r.xs.push_back(out.minimum + (i + 0.5) * dx);
+    for (int t = 0; t < out_terms; ++t)
+      for (int i = 0; i < samples; ++i)
+        r.rows.push_back(out.terms[t].membership(r.xs[i]));
+    const auto& block = system.rule_blocks[0];
+    for (std::size_t p = 0; p < point_count; ++p) {
+      double d[out_terms] = {};
+      for (const auto& rule : block.rules) {
+        double degree = 1.0;
+        for (const auto& tok : rule.condition) {
+          if (tok.kind != gnp::fuzzy::condition_token::type::proposition) continue;
+          const auto& v = system.inputs[tok.prop.variable];
+          degree = std::min(degree,
+                            v.terms[tok.prop.term].membership(points[p * 2 + tok.prop.variable]));
+        }
+        const std::size_t t = rule.conclusions[0].term;
+        if (degree > 1e-6) d[t] = std::max(d[t], degree);
+      }
+      r.clip.insert(r.clip.end(), d, d + out_terms);
+    }
+    return r;
+  }();
+  return st;
+}
+
+double centroid_loop(const output_stage& s, const double* d) {
+  double area = 0.0, xcentroid = 0.0;
+  for (int i = 0; i < samples; ++i) {
+    double m = 0.0;
+    for (int t = 0; t < out_terms; ++t) {
+      const double y = std::min(s.rows[t * samples + i], d[t]);
+      m = m > y ? m : y;
+    }
+    xcentroid += m * s.xs[i];
+    area += m;
+  }
+  return xcentroid / area;
+}
+
+using eigen_rows = Eigen::Array<double, out_terms, samples, Eigen::RowMajor>;
+using eigen_samples = Eigen::Array<double, 1, samples>;
+using eigen_clip = Eigen::Array<double, out_terms, 1>;
+
+double centroid_eigen(const eigen_rows& rows, const eigen_samples& xs, const eigen_clip& d) {
+  const eigen_samples mu = rows.min(d.replicate<1, samples>()).colwise().maxCoeff();
+  return (mu * xs).sum() / mu.sum();
+}
+
+void BM_aggregate_centroid_loop(benchmark::State& state) {
+  const output_stage& s = stage();
+  std::size_t p = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(centroid_loop(s, &s.clip[p * out_terms]));
+    if (++p == point_count) p = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_aggregate_centroid_loop);
+
+void BM_aggregate_centroid_eigen(benchmark::State& state) {
+  const output_stage& s = stage();
+  const eigen_rows rows = Eigen::Map<const eigen_rows>(s.rows.data());
+  const eigen_samples xs = Eigen::Map<const eigen_samples>(s.xs.data());
+  std::vector<eigen_clip> clips(point_count);
+  double max_diff = 0.0;
+  std::size_t mismatches = 0;
+  for (std::size_t q = 0; q < point_count; ++q) {
+    clips[q] = Eigen::Map<const eigen_clip>(&s.clip[q * out_terms]);
+    const double a = centroid_loop(s, &s.clip[q * out_terms]);
+    const double b = centroid_eigen(rows, xs, clips[q]);
+    if (std::isnan(a) && std::isnan(b)) continue;
+    if (a != b) ++mismatches;
+    max_diff = std::max(max_diff, std::abs(a - b));
+  }
+  std::size_t p = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(centroid_eigen(rows, xs, clips[p]));
+    if (++p == point_count) p = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["max_abs_diff"] = max_diff;
+  state.counters["bit_mismatch"] = static_cast<double>(mismatches) / point_count;
+}
+BENCHMARK(BM_aggregate_centroid_eigen);
 
 }  // namespace
 

@@ -27,11 +27,51 @@ inline double triangle(const double* p, double h, double x) {
   return h * (c - x) / (c - b);
 }
 
+// The same value for a finite x and finite vertices, without a branch: both slopes' operands
+// are formed and one is chosen, so the result is that of the branch `triangle` takes.
+inline double finite_triangle(const double* p, double h, double x) {
+  const double a = p[0], b = p[1], c = p[2];
+  const bool outside = is_lt(x, a) || is_gt(x, c);
+  const bool peak = is_eq(x, b);
+  const bool left = is_lt(x, b);
+  const double num = left ? x - a : c - x;
+  const double den = left ? b - a : c - b;
+  const double slope = h * num / den;
+  return outside ? h * 0.0 : (peak ? h * 1.0 : slope);
+}
+
+// Trapezoid as term::membership computes it, for a finite x and finite vertices.
+inline double finite_trapezoid(const double* p, double h, double x) {
+  const double a = p[0], b = p[1], c = p[2], d = p[3];
+  if (is_lt(x, a) || is_gt(x, d)) return h * 0.0;
+  if (is_lt(x, b)) return h * nan_min(1.0, (x - a) / (b - a));
+  if (is_le(x, c)) return h * 1.0;
+  if (is_lt(x, d)) return h * (d - x) / (d - c);
+  return h * 0.0;
+}
+
 inline double fast_max(double a, double b) {
   return a > b ? a : b;
 }
 inline double fast_min(double a, double b) {
   return a < b ? a : b;
+}
+
+// Centroid of max_k min(rows[k][i], clip_at[k]) over the samples [lo, hi), the samples summed in
+// order (the bits of fuzzylite's sums). K terms, or `used` of them when given.
+template <std::uint32_t K>
+double fused_centroid(const double* const* rows, const double* clip_at, const double* xs,
+                      std::uint32_t lo, std::uint32_t hi, std::uint32_t used = K) {
+  double area = 0.0;
+  double xcentroid = 0.0;
+  for (std::uint32_t i = lo; i < hi; ++i) {
+    double m = 0.0;
+    for (std::uint32_t k = 0; k < K; ++k)
+      if (k < used) m = fast_max(m, fast_min(rows[k][i], clip_at[k]));
+    xcentroid += m * xs[i];
+    area += m;
+  }
+  return xcentroid / area;
 }
 
 }  // namespace
@@ -245,6 +285,115 @@ compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
     }
     m_blocks.push_back(bi);
   }
+  compile_sparse();
+}
+
+void compiled_engine::compile_sparse() {
+  if (m_blocks.size() != 1 || m_inputs.size() != 2) return;
+  const block_info& b = m_blocks[0];
+  if (b.dense_arity != 2 || b.first_offset < 0 || b.reads_outputs) return;
+  for (std::size_t i = 0; i < 2; ++i)
+    if (!std::isfinite(m_inputs[i].minimum) || !std::isfinite(m_inputs[i].maximum) ||
+        !(m_inputs[i].minimum < m_inputs[i].maximum) || !m_system.inputs[i].enabled ||
+        m_system.inputs[i].terms.empty())
+      return;
+  for (const input_term& t : m_input_terms) {
+    const bool trapezoid = t.kind == term_kind::trapezoid;
+    if ((t.kind != term_kind::triangle && !trapezoid) || !std::isfinite(t.p[0]) ||
+        !std::isfinite(t.p[1]) || !std::isfinite(t.p[2]) || !std::isfinite(t.p[3]) ||
+        !std::isfinite(t.height) || t.height < 0.0)
+      return;
+  }
+  const std::uint32_t t0 = static_cast<std::uint32_t>(m_system.inputs[0].terms.size());
+  const std::uint32_t t1 = static_cast<std::uint32_t>(m_system.inputs[1].terms.size());
+
+  // The rules must be the grid `input 0 is k0 and input 1 is k1`, one rule per pair, written
+  // row-major, so that the pairs of two windows, taken row by row, come in rule order.
+  if (b.rule_count != t0 * t1) return;
+  const std::uint32_t* s = m_dense.data() + b.first_dense;
+  for (std::uint32_t ri = 0; ri < b.rule_count; ++ri)
+    if (s[2 * ri] >= t0 || s[2 * ri + 1] < t0 || s[2 * ri] * t1 + (s[2 * ri + 1] - t0) != ri)
+      return;
+  m_bins_split = t0;
+  m_bins_terms1 = t1;
+
+  // A rule fires when w * min(mu, nu) >= tolerance, so with weights <= w_max a term can make a
+  // rule fire only where its membership is >= tolerance / w_max: inside its support, at least
+  // delta = tolerance / w_max * (b - a) / h from a (likewise from c, or d for a Trapezoid).
+  // Outside the support the slopes are <= 0, and the tolerant comparisons cannot lift them,
+  // unless a shoulder is within the tolerance of its vertex (then the band around that vertex
+  // counts, conservatively). Each bin of an input gets the consecutive terms that can fire in
+  // it, widened so that a value near a bin edge, whose bin index is rounded either way, is
+  // covered by both bins. On a uniform partition of Triangles the bins run from peak to peak and
+  // hold two terms each.
+  double w_max = 0.0;
+  for (std::uint32_t ri = 0; ri < b.rule_count; ++ri)
+    w_max = std::max(w_max, m_dense_weight[b.first_dense / 2 + ri]);
+  if (!(w_max > 0.0) || !std::isfinite(w_max)) return;
+  const double reach = 0.5 * tolerance / w_max;
+  std::uint32_t slot = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::uint32_t terms = i == 0 ? t0 : t1;
+    const input_term* t = m_input_terms.data() + slot;
+    input_bins bins{};
+    bool uniform = terms >= 2;
+    for (std::uint32_t k = 0; k < terms; ++k)
+      uniform = uniform && t[k].kind == term_kind::triangle;
+    const double spacing = terms >= 2 ? (t[terms - 1].p[1] - t[0].p[1]) / (terms - 1) : 0.0;
+    for (std::uint32_t k = 0; k < terms && uniform; ++k)
+      uniform = spacing > 0.0 && std::abs(t[k].p[1] - (t[0].p[1] + k * spacing)) < 1e-9 * spacing;
+    double width;
+    if (uniform) {
+      bins.lo = t[0].p[1];
+      bins.count = terms - 1;
+      width = spacing;
+    } else {
+      bins.lo = m_inputs[i].minimum;
+      bins.count = std::max<std::uint32_t>(16, 16 * terms);
+      width = (m_inputs[i].maximum - m_inputs[i].minimum) / bins.count;
+    }
+    bins.hi = m_inputs[i].maximum;
+    bins.inv_width = 1.0 / width;
+    bins.first = static_cast<std::uint32_t>(m_bin_first.size());
+    const double lo = m_inputs[i].minimum, hi = m_inputs[i].maximum;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> windows;
+    std::uint32_t window = 1;
+    for (std::uint32_t j = 0; j < bins.count; ++j) {
+      const double edge_lo = bins.lo + j * width, edge_hi = bins.lo + (j + 1) * width;
+      const double eps = 1e-9 * width + 1e-12 * (std::abs(edge_lo) + std::abs(edge_hi));
+      const double from = (j == 0 ? std::min(lo, edge_lo) : edge_lo) - eps;
+      const double to = (j + 1 == bins.count ? std::max(hi, edge_hi) : edge_hi) + eps;
+      std::uint32_t first = terms, last = 0;
+      for (std::uint32_t k = 0; k < terms; ++k) {
+        const bool trapezoid = t[k].kind == term_kind::trapezoid;
+        const double a = t[k].p[0], rise = t[k].p[1], h = t[k].height;
+        const double fall = trapezoid ? t[k].p[2] : rise, c = trapezoid ? t[k].p[3] : t[k].p[2];
+        if (!(h > 0.0)) continue;
+        const double fa =
+            rise - a < 2.0 * tolerance ? a - 4.0 * tolerance : a + reach * (rise - a) / h;
+        const double fc =
+            c - fall < 2.0 * tolerance ? c + 4.0 * tolerance : c - reach * (c - fall) / h;
+        if (fa < to && fc > from) {
+          first = std::min(first, k);
+          last = k;
+        }
+      }
+      if (first > last) {  // nothing fires there
+        first = 0;
+        last = 0;
+      }
+      windows.emplace_back(first, last);
+      window = std::max(window, last - first + 1);
+    }
+    if (window > max_window) return;
+    for (const auto& [first, last] : windows) {
+      m_bin_first.push_back(first);
+      m_bin_width.push_back(last - first + 1);
+    }
+    m_bins.push_back(bins);
+    slot += terms;
+  }
+  m_sparse = true;
 }
 
 compiled_engine::state compiled_engine::make_state() const {
@@ -366,6 +515,48 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
     const input_info& in = m_inputs[i];
     st.inputs[i] = in.lock_range ? clip(inputs[i], in.minimum, in.maximum) : inputs[i];
   }
+  std::fill(st.activated_count.begin(), st.activated_count.end(), 0u);
+  if (!m_sparse || !sparse_rules(st)) general_rules(st);
+  for (std::uint32_t o = 0; o < m_outputs.size(); ++o)
+    outputs[o] = defuzzify(st, o);
+}
+
+// Flattened: emit inlined into the rule loop (its calls cost as much as the loop).
+[[gnu::flatten]] bool compiled_engine::sparse_rules(state& st) const noexcept {
+  std::uint32_t window[2];
+  double mu[2][max_window];
+  std::uint32_t first[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const input_bins& bins = m_bins[i];
+    const double x = st.inputs[i];
+    if (!(x >= m_inputs[i].minimum && x <= bins.hi)) return false;  // NaN too
+    const double v = (x - bins.lo) * bins.inv_width;
+    std::uint32_t j = v > 0.0 ? static_cast<std::uint32_t>(v) : 0u;
+    if (j >= bins.count) j = bins.count - 1;
+    first[i] = m_bin_first[bins.first + j];
+    window[i] = m_bin_width[bins.first + j];
+    const input_term* t = m_input_terms.data() + (i == 0 ? 0 : m_bins_split) + first[i];
+    for (std::uint32_t k = 0; k < window[i]; ++k)
+      mu[i][k] = t[k].kind == term_kind::triangle ? finite_triangle(t[k].p, t[k].height, x)
+                                                  : finite_trapezoid(t[k].p, t[k].height, x);
+  }
+  const block_info& b = m_blocks[0];
+  const double* w = m_dense_weight.data() + (b.first_dense / 2);
+  const std::uint32_t t1 = m_bins_terms1;
+  // No membership is NaN here (finite x and vertices), where nan_min is fast_min. The pairs
+  // come row by row, in rule order.
+  for (std::uint32_t p = 0; p < window[0]; ++p) {
+    const std::uint32_t row = (first[0] + p) * t1 + first[1];
+    for (std::uint32_t q = 0; q < window[1]; ++q) {
+      const std::uint32_t ri = row + q;
+      const double degree = w[ri] * fast_min(mu[0][p], mu[1][q]);
+      if (is_gt(degree, 0.0)) emit(st, b, ri, degree);
+    }
+  }
+  return true;
+}
+
+void compiled_engine::general_rules(state& st) const noexcept {
   const std::span<const double> values(st.inputs);
   const std::size_t nt = m_input_terms.size();
   for (std::size_t k = 0; k < nt; ++k) {
@@ -378,7 +569,6 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
   bool any_nan = false;
   for (std::size_t k = 0; k < nt; ++k)
     any_nan = any_nan || std::isnan(st.memberships[k]);
-  std::fill(st.activated_count.begin(), st.activated_count.end(), 0u);
   const double* mu = st.memberships.data();
   const std::uint32_t* slots = m_slots.data();
   std::uint32_t* fired = st.fired.data();
@@ -451,8 +641,6 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
     for (std::uint32_t f = 0; f < fired_count; ++f)
       emit(st, b, fired[f], degrees[fired[f]]);
   }
-  for (std::uint32_t o = 0; o < m_outputs.size(); ++o)
-    outputs[o] = defuzzify(st, o);
 }
 
 double compiled_engine::defuzzify(state& st, std::uint32_t o) const noexcept {
@@ -483,8 +671,9 @@ double compiled_engine::weighted(const state& st, const output_info& info,
     const std::uint32_t slot = info.first_activation + a;
     const double w = st.activated_degree[slot];
     const term& t = m_output_terms[info.first_term + st.activated_term[slot]];
-    const double z = takagi_sugeno ? t.membership(w, values, st.outputs)
-                                   : t.tsukamoto(w, info.minimum, info.maximum, values, st.outputs);
+    const double z = !takagi_sugeno ? t.tsukamoto(w, info.minimum, info.maximum, values, st.outputs)
+                     : t.kind() == term_kind::constant ? t.parameters()[0]
+                                                       : t.membership(w, values, st.outputs);
     sum += w * z;
     weights += w;
   }
@@ -510,6 +699,55 @@ double compiled_engine::integral(state& st, const output_info& info,
     // samples outside every activated term's support stay 0 and add nothing to the sums.
     double* merged = st.merged.data() + info.first_term;
     std::uint32_t lo = n, hi = 0;
+    // One pass over [lo, hi) folding every distinct activated term into each sample, summed in
+    // sample order. Outside its support a row is <= 0, which leaves the fold (it starts at 0)
+    // as it was, so the terms need no bounds of their own.
+    constexpr std::uint32_t max_fused = 8;
+    std::uint32_t order[max_fused];
+    std::uint32_t distinct = 0;
+    std::uint64_t seen = 0;
+    const bool fuse = info.term_count <= 64;
+    for (std::uint32_t a = 0; a < count && fuse; ++a) {
+      const std::uint32_t slot = info.first_activation + a;
+      const std::uint32_t t = st.activated_term[slot];
+      const std::uint64_t bit = std::uint64_t{1} << t;
+      if (!(seen & bit)) {
+        seen |= bit;
+        merged[t] = 0.0;
+        if (distinct < max_fused) order[distinct] = t;
+        ++distinct;
+        const std::uint32_t b = m_support_begin[info.first_term + t];
+        const std::uint32_t e = m_support_end[info.first_term + t];
+        if (b < e) {
+          lo = std::min(lo, b);
+          hi = std::max(hi, e);
+        }
+      }
+      merged[t] = fast_max(merged[t], st.activated_degree[slot]);
+    }
+    if (fuse && distinct <= max_fused) {
+      if (lo >= hi) return nan;  // every sample is 0: 0 / 0
+      const double* rows[max_fused];
+      double clip_at[max_fused];
+      for (std::uint32_t k = 0; k < distinct; ++k) {
+        rows[k] = m_table.data() + info.first_row + static_cast<std::size_t>(order[k]) * n;
+        clip_at[k] = merged[order[k]];
+      }
+      switch (distinct) {
+        case 1:
+          return fused_centroid<1>(rows, clip_at, xs, lo, hi);
+        case 2:
+          return fused_centroid<2>(rows, clip_at, xs, lo, hi);
+        case 3:
+          return fused_centroid<3>(rows, clip_at, xs, lo, hi);
+        case 4:
+          return fused_centroid<4>(rows, clip_at, xs, lo, hi);
+        default:
+          return fused_centroid<max_fused>(rows, clip_at, xs, lo, hi, distinct);
+      }
+    }
+    lo = n;
+    hi = 0;
     for (std::uint32_t a = 0; a < count; ++a)
       merged[st.activated_term[info.first_activation + a]] = 0.0;
     for (std::uint32_t a = 0; a < count; ++a) {

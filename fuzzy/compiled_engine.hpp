@@ -13,6 +13,13 @@
 // the defuzzifier's sample points once, when compiling; a call then folds only the activated
 // terms over those samples, and for the common Minimum implication with Maximum aggregation it
 // merges activations of the same term and scans only the samples inside the activated terms.
+//
+// A system of two inputs of Triangles and Trapezoids and one block holding the grid of rules `if x
+// is k0 and y is k1` with Minimum (the common shape of hand-written controllers) takes a sparse
+// path: each input's range is cut into bins, each with the few consecutive terms whose membership
+// can reach the activation threshold there; only those are evaluated, and only the rules of two
+// such terms are looked at (a rule with any other term stays below the threshold and cannot fire).
+// Inputs outside their range or NaN take the general path.
 
 #include <cstddef>
 #include <cstdint>
@@ -122,6 +129,17 @@ class compiled_engine {
     bool max_min_possible;      ///< Maximum aggregation, sampled terms only, Centroid
   };
 
+  /// Sparse path: one input's range in equal bins, each with the window of consecutive terms
+  /// outside which no term can make a rule fire in that bin.
+  struct input_bins {
+    double lo, hi, inv_width;
+    std::uint32_t count;  ///< bins
+    std::uint32_t first;  ///< into m_bin_first
+  };
+
+  void compile_sparse();
+  bool sparse_rules(state& st) const noexcept;
+  void general_rules(state& st) const noexcept;
   double condition(state& st, const rule_info& r, const block_info& b) const noexcept;
   void emit(state& st, const block_info& b, std::uint32_t rule_in_block,
             double degree) const noexcept;
@@ -150,6 +168,13 @@ class compiled_engine {
   std::vector<double> m_table;  ///< sample points and sampled term memberships
   /// Per output term: [begin, end) sample indices where its membership is > 0.
   std::vector<std::uint32_t> m_support_begin, m_support_end;
+  static constexpr std::uint32_t max_window = 4;
+  bool m_sparse = false;
+  std::vector<input_bins> m_bins;          ///< per input
+  std::vector<std::uint32_t> m_bin_first;  ///< per bin: the first term of its window
+  std::vector<std::uint32_t> m_bin_width;  ///< per bin: the terms in its window
+  std::uint32_t m_bins_split = 0;          ///< input 1's first term slot
+  std::uint32_t m_bins_terms1 = 0;         ///< input 1's terms
   std::size_t m_activation_slots = 0;
   std::size_t m_max_resolution = 0;
   std::size_t m_max_stack = 1;
