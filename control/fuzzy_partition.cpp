@@ -1,12 +1,40 @@
 #include "control/fuzzy_partition.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <sstream>
 
 #include "core/error.hpp"
 
 namespace gnp::control {
+namespace {
+
+// Triangle and Trapezoid exactly as fuzzy::term::membership computes them for a finite x and
+// finite vertices, inlined: the partition evaluates every term of every input on every step.
+inline double triangle(const double* p, double h, double x) {
+  using fuzzy::is_eq, fuzzy::is_gt, fuzzy::is_lt;
+  const double a = p[0], b = p[1], c = p[2];
+  if (is_lt(x, a) || is_gt(x, c)) return h * 0.0;
+  if (is_eq(x, b)) return h * 1.0;
+  if (is_lt(x, b)) return h * (x - a) / (b - a);
+  return h * (c - x) / (c - b);
+}
+
+inline double trapezoid(const double* p, double h, double x) {
+  using fuzzy::is_gt, fuzzy::is_le, fuzzy::is_lt;
+  const double a = p[0], b = p[1], c = p[2], d = p[3];
+  if (is_lt(x, a) || is_gt(x, d)) return h * 0.0;
+  if (is_lt(x, b)) {
+    const double r = (x - a) / (b - a);
+    return h * (std::isnan(r) ? 1.0 : (1.0 < r ? 1.0 : r));
+  }
+  if (is_le(x, c)) return h * 1.0;
+  if (is_lt(x, d)) return h * (d - x) / (d - c);
+  return h * 0.0;
+}
+
+}  // namespace
 
 fuzzy_partition::fuzzy_partition(const fuzzy::system& s, const std::string& where) {
   const std::vector<sensor> bound = bind_inputs(s, where);
@@ -31,7 +59,21 @@ fuzzy_partition::fuzzy_partition(const fuzzy::system& s, const std::string& wher
         throw input_error(where, os.str());
       }
     }
-    m_inputs.push_back({bound[i], v.minimum, v.maximum, v.terms});
+    input in{bound[i], v.minimum, v.maximum, v.terms, {}};
+    for (const auto& t : v.terms) {
+      // Only finite vertices are inlined (the infinite shoulders have branches of their own).
+      inline_term it{inline_term::other, {0, 0, 0, 0}, t.height()};
+      const auto& p = t.parameters();
+      bool finite = true;
+      for (std::size_t k = 0; k < p.size() && k < 4; ++k) {
+        it.p[k] = p[k];
+        finite = finite && std::isfinite(p[k]);
+      }
+      if (finite && t.kind() == fuzzy::term_kind::triangle) it.kind = inline_term::triangle;
+      if (finite && t.kind() == fuzzy::term_kind::trapezoid) it.kind = inline_term::trapezoid;
+      in.inlined.push_back(it);
+    }
+    m_inputs.push_back(std::move(in));
     m_first.push_back(offset);
     offset += v.terms.size();
     m_rules *= v.terms.size();
@@ -51,7 +93,10 @@ void fuzzy_partition::memberships(std::size_t i, const sim::observation& obs) no
   if (x != x) x = in.minimum;
   double* mu = m_mu.data() + m_first[i];
   for (std::size_t k = 0; k < in.terms.size(); ++k) {
-    const double m = in.terms[k].membership(x);
+    const inline_term& t = in.inlined[k];
+    const double m = t.kind == inline_term::triangle    ? triangle(t.p, t.height, x)
+                     : t.kind == inline_term::trapezoid ? trapezoid(t.p, t.height, x)
+                                                        : in.terms[k].membership(x);
     mu[k] = m > 0.0 ? m : 0.0;
   }
 }

@@ -52,10 +52,16 @@ class fuzzy_partition {
   std::string rule_name(std::size_t rule) const;
 
  private:
+  struct inline_term {
+    enum kind_t { other, triangle, trapezoid } kind;
+    double p[4];
+    double height;
+  };
   struct input {
     sensor bound;
     double minimum, maximum;
     std::vector<fuzzy::term> terms;
+    std::vector<inline_term> inlined;  ///< the same terms, for membership without a call
   };
   void memberships(std::size_t i, const sim::observation& obs) noexcept;
 
