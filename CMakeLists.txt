@@ -42,7 +42,6 @@ find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Header-only Boost.Math: the Student t distribution of the hypothesis tests in compare/.
 find_package(Boost 1.74 REQUIRED)
 # muParser evaluates the formulas of fuzzylite's Function terms (fuzzy/formula.cpp).

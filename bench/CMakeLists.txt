@@ -2,6 +2,10 @@
 # The whole-generation suites live in the library folders and run through `gnp bench`.
 find_package(benchmark REQUIRED)
 find_library(GNP_FUZZYLITE_LIBRARY fuzzylite)
+# Eigen is no dependency of the framework (no source of it pays for Eigen: docs/fuzzy.md); only
+# the fuzzy benchmark's comparison of Eigen's arrays with the engine's loop over the samples uses
+# it.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source ${bench_sources})
