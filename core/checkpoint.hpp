@@ -76,6 +76,9 @@ struct checkpoint_policy {
   /// While the previous write is in flight, skip a due generation (not a keep_every one, not
   /// the last) instead of waiting for it.
   bool coalesce = false;
+  /// With coalesce: the least time between two written generations, unless the later one is
+  /// kept by keep_every or is the last.
+  double min_interval_s = 0.0;
 };
 
 /// `gen-000042.json`

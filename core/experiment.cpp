@@ -90,6 +90,10 @@ const schema& checkpoint_schema() {
               "when the previous checkpoint is still being written, go on and write a later "
               "generation instead of waiting (generations divisible by keep_every and the last "
               "one are always written); not part of the identity; island runs always wait");
+    t.number("min_interval", 1.0, 0.0, 86400.0,
+             "with coalesce, seconds from one written generation to the next one that is neither "
+             "kept by keep_every nor the last (0: as often as the writer keeps up), so that the "
+             "writer's work stays small beside fast generations; not part of the identity");
     return t;
   }();
   return s;
@@ -166,6 +170,7 @@ std::string config_identity_hash(const nlohmann::json& resolved) {
   if (identity.contains("checkpoint")) {
     identity["checkpoint"].erase("every");
     identity["checkpoint"].erase("coalesce");
+    identity["checkpoint"].erase("min_interval");
   }
   // How long islands wait for each other is a property of the machine, not of the experiment.
   if (identity.contains("islands")) identity["islands"].erase("timeout_seconds");

@@ -72,9 +72,9 @@ gnp_run() {  # label generations config threads extra-args...
     echo "pagmo2_sga $("$out/pagmo_sga" 30000 "$rep")"
     # About 100 us per evaluation: gnp on 1 and 2 threads, pagmo2's sga (which evaluates
     # serially).
-    echo "gnp_cost_1_thread $(gnp_run cost1 100 "$work/rastrigin-cost.json" 1)"
-    echo "gnp_cost_2_threads $(gnp_run cost2 100 "$work/rastrigin-cost.json" 2)"
-    echo "pagmo2_sga_cost $("$out/pagmo_sga" 100 "$rep" "$cost")"
+    echo "gnp_cost_1_thread $(gnp_run cost1 1000 "$work/rastrigin-cost.json" 1)"
+    echo "gnp_cost_2_threads $(gnp_run cost2 1000 "$work/rastrigin-cost.json" 2)"
+    echo "pagmo2_sga_cost $("$out/pagmo_sga" 1000 "$rep" "$cost")"
     echo "deap $(/usr/bin/python3 bench/peers/deap_ga.py 300 "$rep")"
   done
 } >"$work/rows.txt"

@@ -12,7 +12,10 @@
 // of a run (a stop criterion or a signal) always is: `finish` writes it when its generation was
 // skipped. With `checkpoint.coalesce` (the default) a due generation is skipped while the writer
 // is busy, unless `keep_every` keeps it: the next one due after the writer is done is written
-// instead, the newest state. Kept generations queue instead of waiting: the writer takes all
+// instead, the newest state; and with `min_interval` S, one is skipped too while less than S
+// seconds have passed since the last one written, so that with generations of milliseconds the
+// writer encodes a checkpoint a second, not one a generation, and takes next to no CPU from
+// the evaluation. Kept generations queue instead of waiting: the writer takes all
 // queued snapshots at once and writes them with one sync of the file system (`write_files_atomic`),
 // so a fast run's history costs one sync per batch, not one per file. The loop waits only when
 // the queue holds `max_pending_bytes` of snapshots (or 1,024 of them), which a disk slower than
@@ -67,11 +70,16 @@ class checkpoint_stage final : public stage<G> {
     const bool due = s.generation % static_cast<std::uint64_t>(m_policy->every) == 0;
     const bool kept = m_policy->keep_every > 0 &&
                       s.generation % static_cast<std::uint64_t>(m_policy->keep_every) == 0;
-    if (!due || (m_policy->coalesce && !kept && busy())) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool too_soon =
+        m_policy->min_interval_s > 0 && m_last_handed &&
+        std::chrono::duration<double>(now - *m_last_handed).count() < m_policy->min_interval_s;
+    if (!due || (m_policy->coalesce && !kept && (too_soon || busy()))) {
       m_unwritten = &s;
       return;
     }
     m_unwritten = nullptr;
+    m_last_handed = now;
     write(s);
   }
 
@@ -229,6 +237,8 @@ class checkpoint_stage final : public stage<G> {
   /// The state of the newest generation when its checkpoint was skipped: the engine calls
   /// finish right after this stage at a stop, while the state is still that generation's.
   engine_state<G>* m_unwritten = nullptr;
+  /// When the newest written generation was handed to the writer (checkpoint.min_interval).
+  std::optional<std::chrono::steady_clock::time_point> m_last_handed;
 
   std::mutex m_mutex;
   std::condition_variable m_wake;  ///< the writer: work or stop

@@ -14,6 +14,7 @@ checkpoint_policy checkpoint_policy_from(const nlohmann::json& config) {
   // always does: each manifest names every island's checkpoint of one generation.
   p.coalesce =
       c.contains("coalesce") && c.at("coalesce").get<bool>() && !config.contains("islands");
+  p.min_interval_s = c.contains("min_interval") ? c.at("min_interval").get<double>() : 0.0;
   return p;
 }
 

@@ -14,7 +14,9 @@ c = json.load(open(sys.argv[1]))
 c["population_size"] = 40
 c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 3000}}
 c["stop"] = {"generations": int(sys.argv[2])}
-c["checkpoint"] = {"keep_last": 3, "keep_every": 0}
+# Coalesced writes as often as the writer keeps up (min_interval 0), so that kills fall between
+# many checkpoints of the run, not only its first and last.
+c["checkpoint"] = {"keep_last": 3, "keep_every": 0, "min_interval": 0}
 print(json.dumps(c))
 PY
 # One reference per policy: the config (checkpoint.every included) is part of every checkpoint.

@@ -262,6 +262,23 @@ TEST(EngineParallel, CoalescedCheckpointsHoldWhatTheWaitingOnesHoldAndKeepTheirM
             normalized(all / "checkpoints" / "gen-000599.json"));
 }
 
+TEST(EngineParallel, AMinimumIntervalLeavesOutTheGenerationsBetweenWrites) {
+  // 2,000 generations in far less than the interval: only the first and the last are written,
+  // and the kept ones.
+  auto raw = config("rastrigin", 2000);
+  raw["checkpoint"] = {{"keep_last", 100000}, {"keep_every", 500}, {"min_interval", 600}};
+  const auto d = fresh_dir("min_interval");
+  ASSERT_EQ(run_in(d, raw, 1), 0);
+  EXPECT_EQ(checkpoint_generations(d), (std::vector<std::uint64_t>{0, 500, 1000, 1500, 1999}));
+  // Not part of the identity: the same run as with writes as often as possible.
+  auto often = raw;
+  often["checkpoint"]["min_interval"] = 0;
+  EXPECT_EQ(config_identity_hash(resolve_config(raw)), config_identity_hash(resolve_config(often)));
+  const auto e = fresh_dir("min_interval_0");
+  ASSERT_EQ(run_in(e, often, 1), 0);
+  EXPECT_EQ(read_text_file(d / "stats.csv"), read_text_file(e / "stats.csv"));
+}
+
 TEST(EngineParallel, QueuedMilestonesAllReachTheDiskWholeAndTheRunResumesFromOne) {
   // 3,000 generations of a fraction of a millisecond each with every 10th kept: far more kept
   // checkpoints than one fsync each could write while the loop runs; they queue and are written
