@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
   const unsigned generations = static_cast<unsigned>(std::strtoul(argv[1], nullptr, 10));
   const unsigned seed = static_cast<unsigned>(std::strtoul(argv[2], nullptr, 10));
   const unsigned cost = argc == 4 ? static_cast<unsigned>(std::strtoul(argv[3], nullptr, 10)) : 1;
-  const pagmo::problem prob = cost > 1 ? pagmo::problem{costly_rastrigin{cost}}
-                                       : pagmo::problem{pagmo::rastrigin{10}};
+  const pagmo::problem prob =
+      cost > 1 ? pagmo::problem{costly_rastrigin{cost}} : pagmo::problem{pagmo::rastrigin{10}};
   pagmo::population pop{prob, 100, seed};
   const pagmo::algorithm algo{
       pagmo::sga(generations, 0.9, 15.0, 0.1, 20.0, 3u, "sbx", "polynomial", "tournament", seed)};
