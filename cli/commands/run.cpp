@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/run_support.hpp"
@@ -62,8 +63,13 @@ int on_every_rank(const mpi_session& session, F&& body) {
   }
 }
 
+std::string mpi_command(const std::string& what, const std::filesystem::path& dir,
+                        std::size_t ranks) {
+  return "mpirun -np " + std::to_string(ranks) + " gnp " + what + " " + dir.string();
+}
+
 std::string mpi_resume_command(const std::filesystem::path& dir, std::size_t ranks) {
-  return "mpirun -np " + std::to_string(ranks) + " gnp resume " + dir.string();
+  return mpi_command("resume", dir, ranks);
 }
 
 // The after-run steps (tests of the best) follow a run that a stop criterion ended.
@@ -127,10 +133,13 @@ int run(const run_options& o) {
                           "is " + std::to_string(count) + " but mpirun started " +
                               std::to_string(session->size()) + " ranks (one island per rank)");
       const auto link = session->link(resolved.at("islands").at("timeout_seconds").get<double>());
-      // Rank 0 prepares the directory; every rank learns whether that worked.
+      // Rank 0 locks and prepares the directory, holding the lock for the whole run; every rank
+      // learns whether that worked.
       std::string problem;
+      std::optional<run_lock> lock;
       if (session->rank() == 0) {
         try {
+          lock.emplace(dir, mpi_command("run --out", dir, session->size()));
           soccer::prepare_run_directory(dir);
           write_file_atomic(dir / "config.json", dump_pretty(resolved));
           control::save_models(dir / "models");
@@ -207,8 +216,19 @@ int resume(const resume_options& o) {
       const auto point =
           find_resume_point(dir, count, hash, session.rank() == 0 ? &std::cerr : nullptr);
       const auto link = session.link(resolved.at("islands").at("timeout_seconds").get<double>());
-      // Every rank has read the manifest before rank 0 may rewrite config.json.
-      link->all_gather({});
+      // Rank 0 locks the directory for the whole run, as `gnp resume` does; every rank learns
+      // whether it could, and has read the manifest before rank 0 may rewrite config.json.
+      std::string problem;
+      std::optional<run_lock> lock;
+      if (session.rank() == 0) {
+        try {
+          lock.emplace(dir, mpi_command("resume", dir, session.size()));
+        } catch (const input_error& e) {
+          problem = e.what();
+        }
+      }
+      const auto status = link->all_gather(problem);
+      if (!status[0].empty()) throw input_error("", status[0]);
       if (session.rank() == 0 && changed) write_file_atomic(config_file, dump_pretty(resolved));
       if (session.rank() == 0 && !o.quiet)
         std::cerr << "gnp: resuming " << dir.string() << " (" << count

@@ -308,6 +308,9 @@ TEST(EngineParallel, QueuedMilestonesAllReachTheDiskWholeAndTheRunResumesFromOne
 }
 
 TEST(Engine, AGenerationAllocatesNothingPerIndividual) {
+  if (!gnp::test_support::allocation_counting)
+    GTEST_SKIP()
+        << "allocations are not counted under the sanitizers (tests/allocation_counter.hpp)";
   // Allocations per generation once the buffers have their sizes, for a population of 50 and
   // of 1,000, in a run with a folder (stats.csv, checkpoints every 10th generation written and
   // waited for, so that the writer's share is the same in every window counted).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The MPI transport (mpirun -np 2): the same bytes as the in-process islands; an MPI run resumed
 # with mpirun equals an uninterrupted one; a wrong rank count is refused; a killed rank ends the
-# job with an error within 30 s, and the run then resumes from its last complete manifest.
+# job with an error within 30 s, and the run then resumes from its last complete manifest; a
+# run directory another process holds is refused by mpirun run and resume.
 source "$(dirname "$0")/../cli/lib.bash"
 source "$(dirname "$0")/islands.bash"
 # ldd's whole output is read first: `ldd | grep -q` can fail under pipefail when grep exits
@@ -34,6 +35,24 @@ out=$(mpi 3 resume part --quiet 2>&1) || status=$?
 [[ $status -eq 2 ]] || fail "3 ranks on a 2-island run: expected exit 2, got $status: $out"
 [[ $out == *"cannot resume on 3 MPI ranks"* ]] || fail "unclear refusal: $out"
 echo "wrong rank count: exit 2"
+
+# A run directory another process holds (here flock(1) on its lock file) is refused at once by
+# both commands, which name the directory; nothing is changed in it.
+flock part/lock sleep 60 &
+holder=$!
+sleep 0.5
+before=$(ls -l part/checkpoints | md5sum)
+for command in "resume part" "run --config cfg.json --out part"; do
+  status=0
+  # shellcheck disable=SC2086
+  out=$(mpi 2 $command --quiet 2>&1) || status=$?
+  [[ $status -eq 2 ]] || fail "mpirun $command of a held directory: expected exit 2, got $status: $out"
+  [[ $out == *"part: is in use by"* ]] || fail "mpirun $command: unclear refusal: $out"
+done
+[[ $(ls -l part/checkpoints | md5sum) == "$before" ]] || fail "a refused command changed part/"
+kill "$holder"
+wait "$holder" 2>/dev/null || true
+echo "locked run directory: mpirun run and resume refused with exit 2"
 
 island_config 60 'c["problem"] = {"id": "rastrigin", "params": {"cost_iterations": 3000}}
 c["islands"]["timeout_seconds"] = 10' >slow.json

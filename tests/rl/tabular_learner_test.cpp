@@ -96,6 +96,9 @@ std::size_t allocations_in_steps(Learner& l, rng& r) {
 }
 
 TEST(TabularLearner, PerStepCallsDoNotAllocate) {
+  if (!gnp::test_support::allocation_counting)
+    GTEST_SKIP()
+        << "allocations are not counted under the sanitizers (tests/allocation_counter.hpp)";
   learner_params p;
   p.lambda = 0.9;
   rng r(3);
