@@ -6,6 +6,7 @@
 #include <cstring>
 
 #if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -105,8 +106,14 @@ __attribute__((target("sha,sse4.1"))) void compress_sha_ni(std::uint32_t* h,
   _mm_storeu_si128(reinterpret_cast<__m128i*>(h + 4), state1);
 }
 
+// CPUID directly: GCC's __builtin_cpu_supports knows "sha", clang 14's does not.
 bool cpu_has_sha() noexcept {
-  static const bool has = __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1");
+  static const bool has = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (__get_cpuid(1, &a, &b, &c, &d) == 0 || (c & bit_SSE4_1) == 0) return false;
+    if (__get_cpuid_count(7, 0, &a, &b, &c, &d) == 0) return false;
+    return (b & (1u << 29)) != 0;  // CPUID.(EAX=7,ECX=0):EBX.SHA[bit 29]
+  }();
   return has;
 }
 #endif

@@ -17,7 +17,6 @@ std::string show_value(double x) {
 placement::placement(const world_def& world, double margin_m, double min_separation_m)
     : m_world(world),
       m_field(world.field_width_m, world.field_height_m, world.corner_size_m, world.goal_width_m),
-      m_margin_m(margin_m),
       m_min_separation_m(min_separation_m),
       m_robot_reach_m(0.5 * world.robot_size_m * std::numbers::sqrt2 + margin_m),
       m_ball_reach_m(world.ball_radius_m + margin_m) {

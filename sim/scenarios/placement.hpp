@@ -34,7 +34,6 @@ class placement {
 
   world_def m_world;
   gnp::sim::field m_field;
-  double m_margin_m;
   double m_min_separation_m;
   double m_robot_reach_m;  ///< half diagonal of the robot + margin
   double m_ball_reach_m;   ///< ball radius + margin
