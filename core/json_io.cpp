@@ -86,6 +86,20 @@ void fsync_path(const std::filesystem::path& p, int flags) {
 }  // namespace
 
 namespace {
+// Writes all of `data`, retrying partial writes and EINTR; false with errno set on a failure.
+bool write_all(int fd, const std::string& data) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 // A half-written temporary is nobody's, and on a full disk it is what keeps the next write
 // failing: it goes before the failure is reported (with the write's errno).
 [[noreturn]] void fail_and_remove(int fd, const char* what, const std::filesystem::path& tmp) {
@@ -104,15 +118,7 @@ void write_file_atomic(const std::filesystem::path& file, const std::string& con
   {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) io_failure("cannot create", tmp);
-    std::size_t done = 0;
-    while (done < content.size()) {
-      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        fail_and_remove(fd, "cannot write", tmp);
-      }
-      done += static_cast<std::size_t>(n);
-    }
+    if (!write_all(fd, content)) fail_and_remove(fd, "cannot write", tmp);
     if (::fsync(fd) != 0) fail_and_remove(fd, "cannot fsync", tmp);
     ::close(fd);
   }
@@ -148,18 +154,12 @@ void write_files_atomic(const std::filesystem::path& dir,
       io_failure("cannot create", tmp);
     }
     tmps.push_back(tmp);
-    std::size_t done = 0;
-    while (done < content->size()) {
-      const ssize_t n = ::write(fd, content->data() + done, content->size() - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        const int err = errno;
-        ::close(fd);
-        remove_all();
-        errno = err;
-        io_failure("cannot write", tmp);
-      }
-      done += static_cast<std::size_t>(n);
+    if (!write_all(fd, *content)) {
+      const int err = errno;
+      ::close(fd);
+      remove_all();
+      errno = err;
+      io_failure("cannot write", tmp);
     }
     ::close(fd);
   }

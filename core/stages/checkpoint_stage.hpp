@@ -104,9 +104,9 @@ class checkpoint_stage final : public stage<G> {
     std::filesystem::path dir;
     std::string bytes;  ///< the encoded checkpoint (the writer's)
     /// The constants encoded in the checkpoint's format, by the writer the first time it
-    /// encodes this snapshot after they were copied.
+    /// encodes this snapshot after they were copied; empty until then (an encoded config never
+    /// is).
     checkpoint_constants constants;
-    bool constants_dumped = false;
   };
 
   bool busy() {
@@ -150,7 +150,7 @@ class checkpoint_stage final : public stage<G> {
       c.config_hash = s.config_hash;
       c.problem_state = s.problem_state;
       snap->constants_of = &s;
-      snap->constants_dumped = false;
+      snap->constants = {};
     }
     c.seed = s.seed;
     c.generation = s.generation;
@@ -211,10 +211,8 @@ class checkpoint_stage final : public stage<G> {
         timing["stage_seconds"][id] = seconds;
       timing["elapsed_seconds"] = snap->elapsed_seconds;
       timing["written_at_unix"] = snap->written_at_unix;
-      if (!snap->constants_dumped) {
+      if (snap->constants.config.empty())
         snap->constants = encode_checkpoint_constants(snap->state, m_policy->format);
-        snap->constants_dumped = true;
-      }
       encode_checkpoint(snap->bytes, snap->state, m_resume_stage, timing, m_policy->format,
                         &snap->constants);
       m_last_bytes.store(snap->bytes.size());
