@@ -9,7 +9,7 @@
 
 #include "compare/plan.hpp"
 #include "compare/report.hpp"
-#include "control/model_cache.hpp"
+#include "control/model_store.hpp"
 #include "control/trainer.hpp"
 #include "core/error.hpp"
 #include "core/experiment.hpp"
@@ -77,12 +77,9 @@ json evolve_cost(const fs::path& run_dir) {
           {"node_training_steps", node_steps}};
 }
 
-int evolve(const compare_options& o, const method_seed& ms, std::ostream& log) {
+int evolve(const compare_options& o, const method_seed& ms, model_source& shared,
+           std::ostream& log) {
   const std::string file = ms.method->config.string();
-  // Only this config's node models are in memory, so only they are saved into the run.
-  control::forget_models();
-  control::set_model_cache_directory(o.out / "models");
-  control::set_model_log(o.quiet ? nullptr : &log);
   json resolved;
   try {
     resolved = resolve_config(ms.inputs.at("config"));
@@ -93,6 +90,8 @@ int evolve(const compare_options& o, const method_seed& ms, std::ostream& log) {
   request.settings.dir = ms.dir / "run";
   request.settings.quiet = o.quiet;
   request.threads = o.threads;
+  // The run's models are copied into its own models/ from the store the report's runs share.
+  request.models = &shared;
   soccer::run_or_resume_options ro;
   ro.start = soccer::run_start::resume_or_fresh;
   ro.log = o.quiet ? nullptr : &log;
@@ -141,7 +140,7 @@ void write_traces(const soccer::test_battery& battery, const std::vector<std::st
 }
 
 int make_method_seed(const compare_config& c, const compare_options& o, const suite_test& st,
-                     const method_seed& ms, std::ostream& log) {
+                     const method_seed& ms, model_source& models, std::ostream& log) {
   // Inputs that differ from those of an earlier attempt make everything in the folder stale;
   // the same inputs let an interrupted evolution resume.
   const json earlier = read_if_valid(ms.dir / "inputs.json");
@@ -158,6 +157,7 @@ int make_method_seed(const compare_config& c, const compare_options& o, const su
   switch (m.kind) {
     case method_kind::controller:
       controller = sim::controller_registry().create(m.controller, "controller");
+      controller->bind_models(models);
       cost = {{"evaluations", 0}, {"simulated_steps", 0}};
       made = {{"controller", m.controller}};
       break;
@@ -179,7 +179,7 @@ int make_method_seed(const compare_config& c, const compare_options& o, const su
       break;
     }
     case method_kind::evolve: {
-      const int status = evolve(o, ms, log);
+      const int status = evolve(o, ms, models, log);
       if (status != 0) return status;
       controller = soccer::run_individual_controller(ms.dir / "run", 1, false);
       cost = evolve_cost(ms.dir / "run");
@@ -242,6 +242,8 @@ int run_compare(const compare_config& c, const compare_options& o, std::ostream&
   const run_lock lock(o.out, "gnp compare --out " + o.out.string());
   const suite_test st(c);
   const auto plan = make_plan(c, o.out);
+  // Node models of one seed are trained once for every method whose library names them.
+  control::model_store models(o.out / "models", o.quiet ? nullptr : &log);
   const std::size_t total = c.methods.size() * c.seeds.size();
   std::size_t done = 0;
   for (const auto& seeds : plan)
@@ -256,7 +258,7 @@ int run_compare(const compare_config& c, const compare_options& o, std::ostream&
       }
       if (stop_signal() != 0) return 128 + stop_signal();
       if (!o.quiet) log << "gnp compare: " << what << ": " << kind_name(ms.method->kind) << "\n";
-      const int status = make_method_seed(c, o, st, ms, log);
+      const int status = make_method_seed(c, o, st, ms, models, log);
       if (status != 0) {
         log << "gnp compare: stopped; run the same command again to continue\n";
         return status;

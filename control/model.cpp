@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "control/trained_controller.hpp"
 #include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
@@ -51,6 +52,12 @@ sim::controller_ptr model_controller(const nlohmann::json& model, const std::str
   } catch (const input_error& e) {
     throw input_error(where, e.what());
   }
+  // A `trained` controller gets its model from a run's model store; a model file holds the
+  // trained model itself.
+  if (dynamic_cast<const trained_controller*>(c.get()) != nullptr)
+    throw fail("controller",
+               "a model holds a trained controller's model, not a `trained` "
+               "controller (whose model a run trains)");
   const auto state = model.find("state");
   try {
     c->from_json(state == model.end() ? nlohmann::json() : *state);

@@ -70,6 +70,8 @@ class engine {
   }
 
   engine_state<G>& state() noexcept { return m_state; }
+  /// The genome space, for binding its trained node models before a run (experiment_kind.hpp).
+  typename G::space_type& space() noexcept { return *m_parts.space; }
   /// Makes every stop decision collective (island model); see stop_coordinator.
   void set_stop_coordinator(stop_coordinator c) { m_coordinator = std::move(c); }
   const engine_state<G>& state() const noexcept { return m_state; }

@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/model_source.hpp"
 #include "core/stage.hpp"
 
 namespace gnp {
@@ -37,6 +38,10 @@ namespace gnp {
 struct run_request {
   run_settings settings;
   int threads = 0;  ///< 0: all hardware threads
+  /// Where the run's trained node models come from (core/model_source.hpp); bound before the
+  /// first generation. Null for an experiment that names no trained model; one that does and
+  /// gets none fails when its first node runs.
+  model_source* models = nullptr;
 };
 
 struct island_hooks;   // core/islands/island_hooks.hpp

@@ -151,16 +151,19 @@ class basic_experiment_kind final : public experiment_kind {
         : m_engine(resolved, std::move(hash), std::move(p)) {}
 
     int run(const run_request& request) override {
+      bind(request);
       parallel_executor executor(request.threads);
       return finish(m_engine.run(request.settings, executor), request);
     }
 
     int resume(const nlohmann::json& checkpoint, const run_request& request) override {
+      bind(request);
       parallel_executor executor(request.threads);
       return finish(m_engine.resume(checkpoint, request.settings, executor), request);
     }
 
     island_result run_island(const run_request& request, const island_hooks& hooks) override {
+      bind(request);
       connect(hooks);
       m_engine.state().next_id = hooks.first_id;
       parallel_executor executor(request.threads);
@@ -169,12 +172,21 @@ class basic_experiment_kind final : public experiment_kind {
 
     island_result resume_island(const nlohmann::json& checkpoint, const run_request& request,
                                 const island_hooks& hooks) override {
+      bind(request);
       connect(hooks);
       parallel_executor executor(request.threads);
       return outcome(m_engine.resume(checkpoint, request.settings, executor));
     }
 
    private:
+    // Trained node models are got here, when the run starts, and not when the config is resolved
+    // or the experiment built (which `gnp config validate` does): validating never trains.
+    void bind(const run_request& request) {
+      if constexpr (requires(typename G::space_type & s, model_source & m) { s.bind_models(m); }) {
+        if (request.models != nullptr) m_engine.space().bind_models(*request.models);
+      }
+    }
+
     void connect(const island_hooks& hooks) {
       m_engine.state().seed = hooks.seed;
       m_engine.state().islands = hooks.link;

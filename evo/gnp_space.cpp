@@ -155,6 +155,16 @@ sub_node gnp_space::random_sub(std::uint32_t entry, std::uint32_t from, rng& r) 
   return s;
 }
 
+void gnp_space::bind_models(model_source& models) {
+  // Each library entry gets a bound copy: prototypes are shared, read-only, by every program
+  // built from the space.
+  for (auto& e : m_library) {
+    node_function_ptr bound = e.prototype->clone();
+    bound->bind_models(models);
+    e.prototype = std::shared_ptr<const node_function>(std::move(bound));
+  }
+}
+
 gnp_genome gnp_space::random(rng& r) const {
   gnp_genome g;
   g.nodes.reserve(m_node_count);

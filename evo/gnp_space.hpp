@@ -79,6 +79,10 @@ class gnp_space {
 
   gnp_genome random(rng& r) const;
 
+  /// Binds the library's functions to the trained models they run (core/model_source.hpp):
+  /// called once before a run, and by whoever rebuilds a run's space to test or show it.
+  void bind_models(model_source& models);
+
   /// Structure plus library: every function name known, of the node's type, with the right
   /// branch count. Throws input_error naming the field.
   void validate(const gnp_genome& g) const;

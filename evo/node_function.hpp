@@ -81,6 +81,9 @@ class node_function {
   }
 
   virtual std::unique_ptr<node_function> clone() const = 0;
+
+  /// A function that runs a trained model gets it here (sim::controller::bind_models).
+  virtual void bind_models(model_source& models) { (void)models; }
 };
 
 using node_function_ptr = std::unique_ptr<node_function>;

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/model_store.hpp"
 #include "core/checkpoint.hpp"
 #include "core/experiment.hpp"
 #include "fuzz/fuzz_input.hpp"
@@ -82,14 +83,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   gnp::fuzz::refusing([&] {
     nlohmann::json resolved;
     if (doc.is_object() && doc.contains("config")) {
-      // Resolving builds the node library, and so trains its trained nodes.
+      // Resuming trains the trained nodes of the library.
       if (gnp::fuzz::training_steps(doc["config"]) > gnp::fuzz::max_training_steps) return;
       resolved = gnp::resolve_config(doc["config"]);
     }
     const std::string hash = resolved.is_null() ? "" : gnp::config_identity_hash(resolved);
     try {
       const nlohmann::json checkpoint = gnp::read_checkpoint_document(file, hash);
+      gnp::control::model_store models;
       gnp::run_request request;
+      request.models = &models;
       request.threads = 1;
       request.settings.quiet = true;
       // Restored, and then stopped at once (`gnp resume DIR --generations G+1`) or after one

@@ -1,8 +1,7 @@
 // Trained model files, as `gnp eval --model FILE [--online]` reads them: the controller built
 // and its learned state restored (control::load_model, in both modes), then driven for one short
 // episode of the held-out test set (sim::run_episodes), where a table that does not fit its
-// controller would be indexed. A model of a `trained` controller that would train for long is
-// not built (fuzz/training_budget.hpp).
+// controller would be indexed. A model naming a `trained` controller is refused, untrained.
 
 #include <cstddef>
 #include <cstdint>
@@ -10,7 +9,6 @@
 
 #include "control/model.hpp"
 #include "fuzz/fuzz_input.hpp"
-#include "fuzz/training_budget.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -33,7 +31,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const batch b;
   const std::string file = gnp::fuzz::input_file(data, size, "model.json").string();
   const nlohmann::json doc = nlohmann::json::parse(data, data + size, nullptr, false, true);
-  if (gnp::fuzz::training_steps(doc) > gnp::fuzz::max_training_steps) return 0;
   for (const char* mode : {"", "learning"}) {
     gnp::fuzz::refusing([&] {
       const gnp::sim::controller_ptr c = gnp::control::load_model(file, mode);

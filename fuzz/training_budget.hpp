@@ -1,10 +1,9 @@
 #pragma once
-// How much node training an input asks for. A config, checkpoint or model can name `trained`
-// controllers (control/model_cache.hpp), which are trained when the experiment or controller is
-// built: the shipped flagship configs train for about 40 s under the sanitizers, and a mutated
-// `steps` can ask for hours. Fuzzing spends its time on reading input, so the targets build
-// (or resolve: resolving a config builds its node library) nothing that would train for more
-// than `max_training_steps` steps; such an input is only read.
+// How much node training an input asks for. A checkpoint's config can name `trained` controllers
+// (control/trained_controller.hpp), which are trained when the run resumes: the shipped flagship
+// configs train for about 40 s under the sanitizers, and a mutated `steps` can ask for hours.
+// Fuzzing spends its time on reading input, so the checkpoint target resumes nothing that would
+// train for more than `max_training_steps` steps; such an input is only read.
 
 #include <cstdint>
 

@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/model_source.hpp"
 #include "core/registry.hpp"
 #include "sim/command.hpp"
 #include "sim/observation.hpp"
@@ -77,6 +78,11 @@ class controller {
 
   /// An independent deep copy, for use by another thread.
   virtual std::unique_ptr<controller> clone() const = 0;
+
+  /// Gets the trained models the controller drives (the `trained` id, a GNP program's trained
+  /// nodes) from `models`, before its first episode; whoever builds a controller to run it binds
+  /// it once. Clones of a bound controller are bound. Controllers without models ignore it.
+  virtual void bind_models(model_source& models) { (void)models; }
 
   /// What the last `act` chose, in words, for traces and replays: the strongest fired rule of a
   /// fuzzy controller, the chosen action of a learner. Empty when the controller has nothing to

@@ -97,8 +97,10 @@ soccer_test_report run_soccer_test(const std::filesystem::path& run_dir,
   // Built once, here, so models they train are trained once; the battery drives clones.
   std::vector<sim::controller_ptr> owned;
   owned.push_back(test_program(*x.space, best.genome, x.soccer->rl(), false));
-  for (const auto& r : o.references)
+  for (const auto& r : o.references) {
     owned.push_back(sim::controller_registry().create(r.controller, r.name));
+    owned.back()->bind_models(*x.models);
+  }
   std::vector<const sim::controller*> controllers;
   for (const auto& c : owned)
     controllers.push_back(c.get());

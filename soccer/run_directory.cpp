@@ -3,7 +3,6 @@
 #include <optional>
 #include <ostream>
 
-#include "control/model_cache.hpp"
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
@@ -66,10 +65,11 @@ int start_fresh(const nlohmann::json& resolved, const run_request& request,
     if (ec) throw input_error(dir.string(), "cannot create the run directory: " + ec.message());
   }
   write_file_atomic(dir / "config.json", dump_pretty(resolved));
-  control::save_models(dir / "models");
-  control::set_model_cache_directory(dir / "models");
   if (o.log != nullptr) *o.log << "gnp: run directory " << dir.string() << "\n";
-  return exp->run(request);
+  control::model_store models(dir / "models", o.log, request.models);
+  run_request req = request;
+  req.models = &models;
+  return exp->run(req);
 }
 
 // Temporary files a write left when it failed half-way (a full disk, a kill during the write):
@@ -110,7 +110,10 @@ int run_or_resume(const nlohmann::json& resolved, const run_request& request,
                               if (o.log != nullptr)
                                 *o.log << "gnp: resuming " << dir.string() << " from "
                                        << file.filename().string() << "\n";
-                              status = exp->resume(doc, request);
+                              control::model_store models(dir / "models", o.log, request.models);
+                              run_request req = request;
+                              req.models = &models;
+                              status = exp->resume(doc, req);
                             });
   if (resumed) return status;
   // Killed before its first checkpoint, or every checkpoint set aside: nothing to continue, so
@@ -124,7 +127,8 @@ int run_or_resume(const nlohmann::json& resolved, const run_request& request,
   return start_fresh(resolved, request, again, lock);
 }
 
-soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where) {
+soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where,
+                                         model_source& models) {
   soccer_experiment x;
   try {
     x.config = resolve_config(config);
@@ -132,6 +136,7 @@ soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std
       throw input_error("genome.id",
                         "not a gnp experiment: " + x.config.at("genome").at("id").dump());
     x.space = std::make_unique<evo::gnp_space>(x.config.at("genome").at("params"));
+    x.space->bind_models(models);
     x.owner =
         problem_registry<evo::gnp_genome>().create(x.config.at("problem"), "problem", *x.space);
     x.soccer = dynamic_cast<const soccer_problem*>(x.owner.get());
@@ -145,13 +150,15 @@ soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std
   return x;
 }
 
-soccer_experiment load_run_experiment(const fs::path& run_dir) {
+soccer_experiment load_run_experiment(const fs::path& run_dir, std::ostream* log) {
   const auto file = run_dir / "config.json";
   if (!fs::exists(file))
     throw input_error(run_dir.string(), "not a run directory (no config.json)");
-  // Trained node models come from the run's own cache, as when the run made them.
-  control::set_model_cache_directory(run_dir / "models");
-  return load_soccer_experiment(read_json_file(file), file.string());
+  // Trained node models come from the run's own directory, as when the run made them.
+  auto models = std::make_unique<control::model_store>(run_dir / "models", log);
+  soccer_experiment x = load_soccer_experiment(read_json_file(file), file.string(), *models);
+  x.models = std::move(models);
+  return x;
 }
 
 run_population load_newest_population(const soccer_experiment& x, const fs::path& run_dir) {

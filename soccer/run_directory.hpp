@@ -2,8 +2,8 @@
 // Run directories: making one, continuing one, and reading what a run made.
 //
 // A run directory holds config.json (the resolved config), checkpoints/gen-NNNNNN.json,
-// stats.csv, best.json and models/ (the trained node models its config names, cached by the
-// hash of their training config; control/model_cache.hpp). `gnp run`, `gnp resume` and
+// stats.csv, best.json and models/ (the trained node models its config names, by the hash of
+// their training config; control/model_store.hpp). `gnp run`, `gnp resume` and
 // `gnp compare` make and continue runs with `run_or_resume`; `gnp eval RUN`, `gnp show`, the
 // `gnp-run` controller and the after-run test read them with `load_run_experiment` and
 // `load_newest_population`. All of them find the checkpoint to use with
@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/model_store.hpp"
 #include "core/experiment.hpp"
 #include "core/individual.hpp"
 #include "core/population.hpp"
@@ -60,25 +61,32 @@ struct run_or_resume_options {
 };
 
 /// Runs or resumes the experiment `resolved` in `request.settings.dir` and returns the engine's
-/// exit status (0, or 128 + signal). A fresh start writes config.json, saves the node models
-/// held in memory into DIR/models and points the model cache there. Throws input_error naming
+/// exit status (0, or 128 + signal). A fresh start writes config.json. The run's node models are
+/// those of DIR/models, trained there when missing, or taken from `request.models` (a store
+/// shared by several runs) when given, and copied there. Throws input_error naming
 /// the directory (no valid checkpoint to resume from) or `--out` (a fresh start over a run).
 int run_or_resume(const nlohmann::json& resolved, const run_request& request,
                   const run_or_resume_options& options);
 
-/// A run's genome space and soccer problem, rebuilt from its resolved config.
+/// A run's genome space and soccer problem, rebuilt from its resolved config, its trained nodes
+/// bound.
 struct soccer_experiment {
   nlohmann::json config;  ///< resolved
+  /// The run's own models (load_run_experiment); null when the caller's store was used.
+  std::unique_ptr<control::model_store> models;
   std::unique_ptr<evo::gnp_space> space;
   std::unique_ptr<problem<evo::gnp_genome>> owner;
   const soccer_problem* soccer = nullptr;
 };
 
-/// From a config (resolved or not); `where` (a file) prefixes errors. Throws input_error when the
-/// config is not a `gnp` experiment on the `soccer` problem.
-soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where);
-/// From RUN/config.json, with RUN/models as the cache of trained node models.
-soccer_experiment load_run_experiment(const std::filesystem::path& run_dir);
+/// From a config (resolved or not), its trained nodes bound to `models`; `where` (a file) prefixes
+/// errors. Throws input_error when the config is not a `gnp` experiment on the `soccer` problem.
+soccer_experiment load_soccer_experiment(const nlohmann::json& config, const std::string& where,
+                                         model_source& models);
+/// From RUN/config.json, with the models of RUN/models (trained there when missing, reported on
+/// `log` when not null).
+soccer_experiment load_run_experiment(const std::filesystem::path& run_dir,
+                                      std::ostream* log = nullptr);
 
 /// The population of a run's newest valid checkpoint (older ones are tried when it is
 /// unreadable; nothing is renamed).

@@ -14,7 +14,7 @@
 //
 // (SplitMix64 folding, core/rng.hpp; 32 bits, so it reads the same in every JSON tool). The
 // derived seed is written into the resolved config (RUN/config.json), so the model's key (the
-// SHA-256 of its training config, control/model_cache.hpp) differs from seed to seed:
+// SHA-256 of its training config, control/model_store.hpp) differs from seed to seed:
 // `gnp run --seed 7` and seed s of `gnp compare` train their own node models, and nodes of the
 // same name and config in two methods of one seed are the same model. A training config that
 // gives a `seed` keeps it (a fixed model shared by every seed, e.g. the after-run test's

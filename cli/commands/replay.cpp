@@ -20,6 +20,7 @@
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
 #include "control/model.hpp"
+#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "evo/gnp_program.hpp"
 #include "evo/graph_export.hpp"
@@ -124,6 +125,9 @@ source controller_source(const replay_options& o) {
   source s;
   s.spec = spec;
   s.controller = sim::controller_registry().create(spec, "--controller");
+  // A `trained` controller is trained here, in memory.
+  control::model_store models({}, &std::cerr);
+  s.controller->bind_models(models);
   return s;
 }
 

@@ -7,7 +7,7 @@
 
 #include "cli/command.hpp"
 #include "cli/run_support.hpp"
-#include "control/model_cache.hpp"
+#include "control/model_store.hpp"
 #include "core/after_run.hpp"
 #include "core/checkpoint.hpp"
 #include "core/error.hpp"
@@ -91,9 +91,6 @@ void override_field(nlohmann::json& raw, const char* section, const char* key,
 }
 
 int run(const run_options& o) {
-  // Node models named by the config are trained while it is resolved, before the run directory
-  // exists; they are saved into it once it does.
-  control::set_model_log(o.quiet ? nullptr : &std::cerr);
   nlohmann::json raw = load_config(o.config);
   const std::string where = o.config.empty() ? embedded_default_config_name() : o.config;
   if (!raw.is_object()) throw input_error(where, "a config must be a JSON object");
@@ -124,8 +121,13 @@ int run(const run_options& o) {
 
   const std::filesystem::path dir =
       o.out.empty() ? default_run_directory() : std::filesystem::path(o.out);
-  const run_request request = make_request(dir, o.threads, o.quiet);
+  run_request request = make_request(dir, o.threads, o.quiet);
+  // The node models the config names are trained into the run directory when the run starts
+  // (island runs here; the others in soccer::run_or_resume), never while it is resolved.
+  control::model_store models(dir / "models",
+                              o.quiet || (session && session->rank() != 0) ? nullptr : &std::cerr);
   if (session) {
+    request.models = &models;
     return on_every_rank(*session, [&] {
       const auto count = resolved.at("islands").at("count").get<std::size_t>();
       if (count != session->size())
@@ -142,7 +144,6 @@ int run(const run_options& o) {
           lock.emplace(dir, mpi_command("run --out", dir, session->size()));
           soccer::prepare_run_directory(dir);
           write_file_atomic(dir / "config.json", dump_pretty(resolved));
-          control::save_models(dir / "models");
           if (!o.quiet)
             std::cerr << "gnp: run directory " << dir.string() << " (" << count << " islands on "
                       << count << " MPI ranks)\n";
@@ -162,9 +163,8 @@ int run(const run_options& o) {
     const run_lock lock(dir, "gnp run --out " + dir.string());
     soccer::prepare_run_directory(dir);
     write_file_atomic(dir / "config.json", dump_pretty(resolved));
-    control::save_models(dir / "models");
-    control::set_model_cache_directory(dir / "models");
     if (!o.quiet) std::cerr << "gnp: run directory " << dir.string() << "\n";
+    request.models = &models;
     return run_islands_in_process(resolved, request);
   }
   soccer::run_or_resume_options start;
@@ -190,9 +190,6 @@ int resume(const resume_options& o) {
     throw input_error(dir.string(), "not a run directory (no config.json)");
   nlohmann::json raw = read_json_file(config_file);
   if (!raw.is_object()) throw input_error(config_file.string(), "a config must be a JSON object");
-  // The run's node models were cached in its directory; a missing one is trained again there.
-  control::set_model_cache_directory(dir / "models");
-  control::set_model_log(o.quiet ? nullptr : &std::cerr);
   const bool changed = o.generations.has_value() || o.max_evaluations.has_value();
   if (o.generations)
     override_field(raw, "stop", "generations", *o.generations, config_file.string());
@@ -200,10 +197,14 @@ int resume(const resume_options& o) {
     override_field(raw, "stop", "max_evaluations", *o.max_evaluations, config_file.string());
   const nlohmann::json resolved = resolve_config_from(raw, config_file.string());
   const std::string hash = config_identity_hash(resolved);
-  const run_request request = make_request(dir, o.threads, o.quiet);
+  run_request request = make_request(dir, o.threads, o.quiet);
+  // The run's node models are in its directory; a missing one is trained again there (island
+  // runs here; the others in soccer::run_or_resume).
+  control::model_store models(dir / "models", o.quiet ? nullptr : &std::cerr);
 
   if (launched_by_mpi()) {
     mpi_session session;
+    request.models = &models;
     return on_every_rank(session, [&] {
       if (!resolved.contains("islands"))
         throw input_error(dir.string(), "is not an island run; resume it without mpirun");
@@ -254,6 +255,7 @@ int resume(const resume_options& o) {
     }
     const run_lock lock(dir, "gnp resume " + dir.string());
     install_stop_handlers();
+    request.models = &models;
     return resume_islands_in_process(resolved, request, asked);
   }
   if (o.islands) throw input_error("--islands", "the run in " + dir.string() + " has no islands");

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
-#include "control/model_cache.hpp"
+#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "evo/graph_export.hpp"
@@ -56,10 +56,10 @@ int show(const show_options& o) {
   std::optional<evo::visit_counts> visits;
   nlohmann::json test;
   if (!config.empty()) {
-    // Trained node models come from the run's cache beside its config, as in `gnp eval RUN`.
-    control::set_model_cache_directory(config.parent_path() / "models");
+    // Trained node models come from the run's directory beside its config, as in `gnp eval RUN`.
+    control::model_store models(config.parent_path() / "models", &std::cerr);
     const soccer::soccer_experiment x =
-        soccer::load_soccer_experiment(read_json_file(config), config.string());
+        soccer::load_soccer_experiment(read_json_file(config), config.string(), models);
     try {
       x.space->validate(g);
     } catch (const input_error& e) {

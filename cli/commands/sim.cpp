@@ -14,6 +14,7 @@
 
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
+#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "sim/controller.hpp"
@@ -88,6 +89,9 @@ int run_sim(const sim_options& o) {
       sim::controller_registry().resolve(plugin_flag(o.controller, "--controller"), "--controller");
   const sim::controller_ptr controller =
       sim::controller_registry().create(controller_spec, "--controller");
+  // A `trained` controller is trained here, in memory.
+  control::model_store models({}, &std::cerr);
+  controller->bind_models(models);
   nlohmann::json scenario_spec;
   sim::scenario_ptr scenario;
   if (!o.start.empty()) {

@@ -82,6 +82,7 @@ class controller_node final : public node_function {
   node_function_ptr clone() const override {
     return std::make_unique<controller_node>(m_controller->clone(), m_reward_spec);
   }
+  void bind_models(model_source& models) override { m_controller->bind_models(models); }
   const sim::controller& controller() const noexcept { return *m_controller; }
 
  private:

@@ -89,10 +89,11 @@ TEST_F(RunDirectory, AnUnreadableCheckpointIsKeptAsCorruptNeverDeleted) {
 TEST(RunExperiment, RefusesWhatIsNotASoccerRun) {
   EXPECT_THROW(load_run_experiment("/nonexistent-run"), input_error);
   const json c = json::parse(R"({"genome": {"id": "real_vector"}, "problem": {"id": "sphere"}})");
-  EXPECT_THROW(load_soccer_experiment(c, "x.json"), input_error);
+  control::model_store models;
+  EXPECT_THROW(load_soccer_experiment(c, "x.json", models), input_error);
   // The file and the field are told apart: `FILE: field`, not `FILE.field`.
   try {
-    load_soccer_experiment(json::parse(R"({"seed": -3})"), "runs/a/config.json");
+    load_soccer_experiment(json::parse(R"({"seed": -3})"), "runs/a/config.json", models);
     FAIL() << "a config without a genome was accepted";
   } catch (const input_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("runs/a/config.json: genome: ", 0), 0u) << e.what();

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/model_cache.hpp"
+#include "control/model_store.hpp"
 #include "control/trainer.hpp"
 #include "core/experiment.hpp"
 
@@ -63,13 +63,7 @@ const json& train_of(const json& resolved, std::size_t entry) {
       .at("train");
 }
 
-struct TrainedNodes : ::testing::Test {
-  void SetUp() override {
-    control::set_model_cache_directory({});
-    control::forget_models();
-  }
-  void TearDown() override { control::forget_models(); }
-};
+struct TrainedNodes : ::testing::Test {};
 
 TEST_F(TrainedNodes, SeedlessTrainingConfigsTakeASeedDerivedFromTheRunAndTheName) {
   const json one = resolve_config(experiment(1));
@@ -92,8 +86,8 @@ TEST_F(TrainedNodes, TwoSeedsTrainDifferentModelsTheSameSeedIdenticalOnes) {
   const auto model_of = [](std::uint64_t run_seed) {
     const json resolved = resolve_config(experiment(run_seed));
     const auto config = control::train_config::from_json(train_of(resolved, 1));
-    control::forget_models();  // trained again, not taken from memory
-    return std::make_pair(control::model_key(config), control::cached_model(config));
+    control::model_store store;  // trained again, not taken from another store
+    return std::make_pair(control::model_key(config), store.model(config));
   };
   const auto [key1, model1] = model_of(1);
   const auto [key2, model2] = model_of(2);
