@@ -5,24 +5,31 @@
 # seconds and executions of each. Fails if a regression input or the fuzzing finds a crash, a
 # sanitizer report, a leak or an exception other than gnp::input_error; the input that did it is
 # left in build/fuzz/artifacts/TARGET/.
-# Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] scripts/fuzz.sh [SECONDS]
+# Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] [GNP_FUZZ_BUILD=DIR] scripts/fuzz.sh [SECONDS]
+# GNP_FUZZ_BUILD names a build tree already configured with -DGNP_BUILD_FUZZ=ON (scripts/test.sh
+# passes its address,undefined build); without it the script configures build/fuzz.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
-build=build/fuzz
+build=${GNP_FUZZ_BUILD:-build/fuzz}
 targets=(checkpoint config model fll_reader start_file)
 
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 build_start=$SECONDS
-# Line tables for exact traces. The stage's time is mostly the build, and -O0 compiles in about
-# two thirds of the time of -O1 (the sanitizer builds of scripts/test.sh), for a quarter to a
-# half of the executions; GNP_FUZZ_FLAGS="-O1 -g1" for long sessions.
-flags=${GNP_FUZZ_FLAGS:--O0 -g1}
-cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGNP_BUILD_FUZZ=ON -DGNP_WERROR=ON \
-  -DGNP_BUILD_TESTS=OFF -DGNP_BUILD_BENCH=OFF -DGNP_UNITY_BUILD=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" "${launcher[@]}" \
-  >/dev/null
+if [[ -z ${GNP_FUZZ_BUILD:-} ]]; then
+  # Line tables for exact traces. Alone, the stage's time is mostly the build, and -O0 compiles
+  # in about two thirds of the time of -O1, for a quarter to a half of the executions;
+  # GNP_FUZZ_FLAGS="-O1 -g1" for long sessions.
+  flags=${GNP_FUZZ_FLAGS:--O0 -g1}
+  cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DGNP_BUILD_FUZZ=ON \
+    -DGNP_WERROR=ON -DGNP_BUILD_TESTS=OFF -DGNP_BUILD_BENCH=OFF -DGNP_UNITY_BUILD=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$flags" "${launcher[@]}" \
+    >/dev/null
+elif ! grep -q '^GNP_BUILD_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+  echo "fuzz: $build is not a build configured with -DGNP_BUILD_FUZZ=ON" >&2
+  exit 2
+fi
 # Only the fuzz targets and the framework folders they link (not the command or the tests).
 cmake --build "$build" -j "$(nproc)" --target gnp_fuzz
 echo "fuzz targets built in $((SECONDS - build_start)) s"

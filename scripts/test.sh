@@ -2,7 +2,8 @@
 # Builds gnp three times and runs the test suite in each build:
 #   release  - the whole suite, warnings as errors, plus the clang-format check; built with the
 #              MPI island transport, whose tests (tests/islands/mpi.sh) run mpirun -np 2;
-#   asan     - the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer;
+#   asan     - the whole suite under AddressSanitizer and UndefinedBehaviorSanitizer (clang), and
+#              the libFuzzer targets, fuzzed in the last stage;
 #   tsan     - the tests that touch threads (their names contain Parallel, Threads or Cli)
 #              under ThreadSanitizer.
 # Fails if any build or any test fails.
@@ -46,10 +47,13 @@ ctest --test-dir build/release --output-on-failure -j "$jobs"
 
 stage "address,undefined build"
 # Sanitizer builds: -O1 with line tables only compiles fast and still gives exact stack traces;
-# assertions stay on.
+# assertions stay on. This one is clang's: it compiles the sanitized framework in three quarters
+# of gcc's time, and the libFuzzer targets of the fuzz stage are built in the same tree (the
+# framework carries the coverage instrumentation they need), so nothing is compiled twice.
 sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
   -DGNP_BUILD_BENCH=OFF)
-configure build/asan "${sanitizer_flags[@]}" -DGNP_SANITIZE=address,undefined
+configure build/asan "${sanitizer_flags[@]}" -DCMAKE_CXX_COMPILER=clang++ \
+  -DGNP_SANITIZE=address,undefined -DGNP_BUILD_FUZZ=ON
 cmake --build build/asan -j "$jobs"
 stage "address,undefined tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
@@ -67,9 +71,9 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
 
 stage "fuzz"
-# The libFuzzer targets (clang, AddressSanitizer, UndefinedBehaviorSanitizer): their kept
-# regression inputs, then 30 s of fuzzing each (docs/fuzzing.md).
-scripts/fuzz.sh
+# The libFuzzer targets of the address,undefined build: their kept regression inputs, then 30 s
+# of fuzzing each (docs/fuzzing.md).
+GNP_FUZZ_BUILD=build/asan scripts/fuzz.sh
 
 stage "done"
 echo "== all test builds passed ($(date +%T)); wall time per stage:"

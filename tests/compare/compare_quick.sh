@@ -121,13 +121,18 @@ out=$(in_src "$GNP" compare --config configs/compare.json --out "$WORK/r1" --qui
 cmp -s "$WORK/r1/summary.csv" "$WORK/summary-first.csv" || fail "summary.csv changed on the second invocation"
 cmp -s "$WORK/r1/summary.json" "$WORK/summary-first.json" || fail "summary.json changed on the second invocation"
 
-# Deterministic at any thread count.
-in_src "$GNP" compare --config configs/compare.json --out "$WORK/r2" --quick --seeds 2 --threads 1 \
-  --quiet >/dev/null || fail "gnp compare --threads 1 failed"
-cmp -s "$WORK/r1/summary.csv" "$WORK/r2/summary.csv" || fail "summary.csv depends on the thread count"
-cmp -s "$WORK/r1/summary.json" "$WORK/r2/summary.json" || fail "summary.json depends on the thread count"
-cmp -s "$WORK/r1/comparisons.csv" "$WORK/r2/comparisons.csv" ||
-  fail "comparisons.csv depends on the thread count"
+# Deterministic at any thread count. A second whole comparison on one thread is half of this
+# test's time under the sanitizers and finds no race there (one thread has none to find), so the
+# sanitizer stages check the two-thread runs and the release stage compares the thread counts.
+if [[ ${GNP_TEST_PROFILE:-} != sanitize ]]; then
+  in_src "$GNP" compare --config configs/compare.json --out "$WORK/r2" --quick --seeds 2 \
+    --threads 1 --quiet >/dev/null || fail "gnp compare --threads 1 failed"
+  cmp -s "$WORK/r1/summary.csv" "$WORK/r2/summary.csv" || fail "summary.csv depends on the thread count"
+  cmp -s "$WORK/r1/summary.json" "$WORK/r2/summary.json" ||
+    fail "summary.json depends on the thread count"
+  cmp -s "$WORK/r1/comparisons.csv" "$WORK/r2/comparisons.csv" ||
+    fail "comparisons.csv depends on the thread count"
+fi
 
 # An edited method config redoes that method's seeds, and only them.
 "$PY" - "$SRC/configs/compare.json" "$SRC/configs/train/fuzzy-rl.json" "$WORK" <<'PY'
