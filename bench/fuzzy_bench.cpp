@@ -7,12 +7,14 @@
 // over the input ranges. The `max_abs_diff` counter is the largest difference between our compiled
 // engine and fuzzylite over all those points.
 //
-// BM_aggregate_centroid_loop and BM_aggregate_centroid_eigen measure the output stage alone, the
-// Maximum of the Minimum-clipped output terms over the 100 centroid samples and the centroid,
-// for the clip degrees of the same points: with a plain loop summing the samples in order (what
-// the engine does, the bits of fuzzylite's sums), and with Eigen arrays (vectorised reductions,
-// which sum in another order: `bit_mismatch` is the share of points whose centroid differs in
-// any bit from the loop's, `max_abs_diff` the largest difference).
+// BM_aggregate_centroid_* measure the output stage alone, the Maximum of the Minimum-clipped
+// output terms over the 100 centroid samples and the centroid, for the clip degrees of the same
+// points: `loop` sums the samples in order (fuzzylite's and the interpreted engine's order, and
+// bits); `lanes` sums them in four partial sums, sample i in sum i % 4, added as (0 + 2) + (1 + 3)
+// (the compiled engine's order, which it runs on the activated terms' samples only); `eigen` uses
+// Eigen arrays (vectorised reductions in Eigen's own order). For the last two `bit_mismatch` is
+// the share of points whose centroid differs in any bit from the in-order loop's, `max_abs_diff`
+// the largest difference.
 
 #include <benchmark/benchmark.h>
 
@@ -179,6 +181,40 @@ double centroid_loop(const output_stage& s, const double* d) {
   return xcentroid / area;
 }
 
+double centroid_lanes(const output_stage& s, const double* d) {
+  static_assert(samples % 4 == 0);
+  double area[4] = {}, xcentroid[4] = {};
+  for (int i = 0; i < samples; i += 4)
+    for (int l = 0; l < 4; ++l) {
+      double m = 0.0;
+      for (int t = 0; t < out_terms; ++t) {
+        const double y = std::min(s.rows[t * samples + i + l], d[t]);
+        m = m > y ? m : y;
+      }
+      xcentroid[l] += m * s.xs[i + l];
+      area[l] += m;
+    }
+  return ((xcentroid[0] + xcentroid[2]) + (xcentroid[1] + xcentroid[3])) /
+         ((area[0] + area[2]) + (area[1] + area[3]));
+}
+
+/// The share of points whose centroid differs in any bit from the in-order loop's, and the
+/// largest difference.
+template <class F>
+void count_mismatches(benchmark::State& state, const output_stage& s, F centroid) {
+  double max_diff = 0.0;
+  std::size_t mismatches = 0;
+  for (std::size_t q = 0; q < point_count; ++q) {
+    const double a = centroid_loop(s, &s.clip[q * out_terms]);
+    const double b = centroid(q);
+    if (std::isnan(a) && std::isnan(b)) continue;
+    if (a != b) ++mismatches;
+    max_diff = std::max(max_diff, std::abs(a - b));
+  }
+  state.counters["max_abs_diff"] = max_diff;
+  state.counters["bit_mismatch"] = static_cast<double>(mismatches) / point_count;
+}
+
 using eigen_rows = Eigen::Array<double, out_terms, samples, Eigen::RowMajor>;
 using eigen_samples = Eigen::Array<double, 1, samples>;
 using eigen_clip = Eigen::Array<double, out_terms, 1>;
@@ -199,29 +235,33 @@ void BM_aggregate_centroid_loop(benchmark::State& state) {
 }
 BENCHMARK(BM_aggregate_centroid_loop);
 
+void BM_aggregate_centroid_lanes(benchmark::State& state) {
+  const output_stage& s = stage();
+  std::size_t p = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(centroid_lanes(s, &s.clip[p * out_terms]));
+    if (++p == point_count) p = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  count_mismatches(state, s,
+                   [&s](std::size_t q) { return centroid_lanes(s, &s.clip[q * out_terms]); });
+}
+BENCHMARK(BM_aggregate_centroid_lanes);
+
 void BM_aggregate_centroid_eigen(benchmark::State& state) {
   const output_stage& s = stage();
   const eigen_rows rows = Eigen::Map<const eigen_rows>(s.rows.data());
   const eigen_samples xs = Eigen::Map<const eigen_samples>(s.xs.data());
   std::vector<eigen_clip> clips(point_count);
-  double max_diff = 0.0;
-  std::size_t mismatches = 0;
-  for (std::size_t q = 0; q < point_count; ++q) {
+  for (std::size_t q = 0; q < point_count; ++q)
     clips[q] = Eigen::Map<const eigen_clip>(&s.clip[q * out_terms]);
-    const double a = centroid_loop(s, &s.clip[q * out_terms]);
-    const double b = centroid_eigen(rows, xs, clips[q]);
-    if (std::isnan(a) && std::isnan(b)) continue;
-    if (a != b) ++mismatches;
-    max_diff = std::max(max_diff, std::abs(a - b));
-  }
   std::size_t p = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(centroid_eigen(rows, xs, clips[p]));
     if (++p == point_count) p = 0;
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["max_abs_diff"] = max_diff;
-  state.counters["bit_mismatch"] = static_cast<double>(mismatches) / point_count;
+  count_mismatches(state, s, [&](std::size_t q) { return centroid_eigen(rows, xs, clips[q]); });
 }
 BENCHMARK(BM_aggregate_centroid_eigen);
 

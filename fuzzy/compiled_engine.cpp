@@ -1,8 +1,13 @@
 #include "fuzzy/compiled_engine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace gnp::fuzzy {
 
@@ -57,21 +62,67 @@ inline double fast_min(double a, double b) {
   return a < b ? a : b;
 }
 
-// Centroid of max_k min(rows[k][i], clip_at[k]) over the samples [lo, hi), the samples summed in
-// order (the bits of fuzzylite's sums). K terms, or `used` of them when given.
+// The centroid's sums run in `lanes` partial sums, sample i going to lane i % lanes, added in a
+// fixed tree at the end: in sample order each addition would wait for the one before (the
+// latency of an addition per sample), while independent lanes overlap and vectorise. The order
+// depends only on the sample indices, never on where the data lies in memory or on the machine,
+// so an input gives the same bits on every call; it differs from fuzzylite's in-order sums in
+// the last bits only.
+constexpr std::uint32_t lanes = 4;
+
+constexpr std::uint32_t round_up_to_lanes(std::uint32_t n) {
+  return (n + lanes - 1) / lanes * lanes;
+}
+
+// Centroid of max_k min(rows[k][i], clip_at[k]) over the samples [lo, hi), widened to whole
+// groups of lanes: the samples added outside [lo, hi) are 0 (outside every activated term's
+// support, or the rows' zero padding), and adding a 0 leaves a sum as it was. K terms, or
+// `used` of them when given. With SSE2 (every x86-64) two lanes go in a register; the portable
+// loop does the same operations in the same order, so both give the same bits (minpd and maxpd
+// are fast_min and fast_max lane by lane).
 template <std::uint32_t K>
 double fused_centroid(const double* const* rows, const double* clip_at, const double* xs,
                       std::uint32_t lo, std::uint32_t hi, std::uint32_t used = K) {
-  double area = 0.0;
-  double xcentroid = 0.0;
-  for (std::uint32_t i = lo; i < hi; ++i) {
-    double m = 0.0;
-    for (std::uint32_t k = 0; k < K; ++k)
-      if (k < used) m = fast_max(m, fast_min(rows[k][i], clip_at[k]));
-    xcentroid += m * xs[i];
-    area += m;
+  static_assert(lanes == 4);
+  const std::uint32_t end = round_up_to_lanes(hi);
+#if defined(__SSE2__)
+  __m128d clip[K];
+  for (std::uint32_t k = 0; k < K; ++k)
+    clip[k] = _mm_set1_pd(k < used ? clip_at[k] : 0.0);
+  __m128d area01 = _mm_setzero_pd(), area23 = _mm_setzero_pd();
+  __m128d x01 = _mm_setzero_pd(), x23 = _mm_setzero_pd();
+  for (std::uint32_t i = lo / lanes * lanes; i < end; i += lanes) {
+    __m128d m01 = _mm_setzero_pd(), m23 = _mm_setzero_pd();
+    for (std::uint32_t k = 0; k < K; ++k) {
+      if (k >= used) break;
+      m01 = _mm_max_pd(m01, _mm_min_pd(_mm_loadu_pd(rows[k] + i), clip[k]));
+      m23 = _mm_max_pd(m23, _mm_min_pd(_mm_loadu_pd(rows[k] + i + 2), clip[k]));
+    }
+    x01 = _mm_add_pd(x01, _mm_mul_pd(m01, _mm_loadu_pd(xs + i)));
+    x23 = _mm_add_pd(x23, _mm_mul_pd(m23, _mm_loadu_pd(xs + i + 2)));
+    area01 = _mm_add_pd(area01, m01);
+    area23 = _mm_add_pd(area23, m23);
   }
-  return xcentroid / area;
+  // Lanes (0 + 2) and (1 + 3), then the two.
+  const __m128d x = _mm_add_pd(x01, x23);
+  const __m128d a = _mm_add_pd(area01, area23);
+  return (_mm_cvtsd_f64(x) + _mm_cvtsd_f64(_mm_unpackhi_pd(x, x))) /
+         (_mm_cvtsd_f64(a) + _mm_cvtsd_f64(_mm_unpackhi_pd(a, a)));
+#else
+  double area[lanes] = {};
+  double xcentroid[lanes] = {};
+  for (std::uint32_t i = lo / lanes * lanes; i < end; i += lanes) {
+    for (std::uint32_t l = 0; l < lanes; ++l) {
+      double m = 0.0;
+      for (std::uint32_t k = 0; k < K && k < used; ++k)
+        m = fast_max(m, fast_min(rows[k][i + l], clip_at[k]));
+      xcentroid[l] += m * xs[i + l];
+      area[l] += m;
+    }
+  }
+  return ((xcentroid[0] + xcentroid[2]) + (xcentroid[1] + xcentroid[3])) /
+         ((area[0] + area[2]) + (area[1] + area[3]));
+#endif
 }
 
 }  // namespace
@@ -127,7 +178,9 @@ compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
     m_support_end.resize(m_output_terms.size(), 0);
     if (info.integral) {
       const int n = info.defuzz.resolution;
-      m_max_resolution = std::max(m_max_resolution, static_cast<std::size_t>(n));
+      // Every row is padded with zeros to whole groups of lanes (see fused_centroid).
+      info.stride = round_up_to_lanes(static_cast<std::uint32_t>(n));
+      m_max_resolution = std::max(m_max_resolution, static_cast<std::size_t>(info.stride));
       const double dx = (v.maximum - v.minimum) / n;
       bool sampled_only = true;
       auto add_rows = [&](const std::vector<double>& xs, bool record_support) {
@@ -145,13 +198,14 @@ compiled_engine::compiled_engine(const fuzzy::system& s) : m_system(s) {
               end = static_cast<std::uint32_t>(i + 1);
             }
           }
+          m_table.resize(m_table.size() + (info.stride - n), 0.0);
           if (record_support) {
             m_support_begin[info.first_term + t] = begin < end ? begin : 0;
             m_support_end[info.first_term + t] = begin < end ? end : 0;
           }
         }
       };
-      std::vector<double> xs(n);
+      std::vector<double> xs(info.stride, 0.0);
       for (int i = 0; i < n; ++i)
         xs[i] = v.minimum + (i + 0.5) * dx;
       info.first_x = static_cast<std::uint32_t>(m_table.size());
@@ -394,6 +448,30 @@ void compiled_engine::compile_sparse() {
     slot += terms;
   }
   m_sparse = true;
+
+  // The grid path: one enabled output of sampled terms with Maximum and Centroid, rules of one
+  // plain conclusion each with Minimum implication. At most max_window^2 rules fire, so at most
+  // as many terms are folded, and degrees stay finite (finite weights times memberships <= h).
+  if (m_outputs.size() != 1) return;
+  const output_info& out = m_outputs[0];
+  if (!out.enabled || !out.integral || !out.max_min_possible || out.term_count > 64 ||
+      b.implication != static_cast<std::int8_t>(t_norm::minimum) ||
+      max_window * max_window > max_fused)
+    return;
+  double h_max = 0.0;
+  for (const input_term& t : m_input_terms)
+    h_max = std::max(h_max, t.height);
+  if (!std::isfinite(w_max * h_max)) return;
+  std::vector<std::uint32_t> terms;
+  for (std::uint32_t ri = 0; ri < b.rule_count; ++ri) {
+    const rule_info& r = m_rules[b.first_rule + ri];
+    if (r.conclusion_count != 1) return;
+    const conclusion& c = m_conclusions[r.first_conclusion];
+    if (c.output != 0 || c.hedge_count != 0) return;
+    terms.push_back(c.term);
+  }
+  m_grid_term = std::move(terms);
+  m_grid = true;
 }
 
 compiled_engine::state compiled_engine::make_state() const {
@@ -515,17 +593,16 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
     const input_info& in = m_inputs[i];
     st.inputs[i] = in.lock_range ? clip(inputs[i], in.minimum, in.maximum) : inputs[i];
   }
+  if (m_grid && grid_process(st, outputs)) return;
   std::fill(st.activated_count.begin(), st.activated_count.end(), 0u);
   if (!m_sparse || !sparse_rules(st)) general_rules(st);
   for (std::uint32_t o = 0; o < m_outputs.size(); ++o)
     outputs[o] = defuzzify(st, o);
 }
 
-// Flattened: emit inlined into the rule loop (its calls cost as much as the loop).
-[[gnu::flatten]] bool compiled_engine::sparse_rules(state& st) const noexcept {
-  std::uint32_t window[2];
-  double mu[2][max_window];
-  std::uint32_t first[2];
+bool compiled_engine::sparse_memberships(const state& st, std::uint32_t* first,
+                                         std::uint32_t* window,
+                                         double (*mu)[max_window]) const noexcept {
   for (std::size_t i = 0; i < 2; ++i) {
     const input_bins& bins = m_bins[i];
     const double x = st.inputs[i];
@@ -540,6 +617,15 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
       mu[i][k] = t[k].kind == term_kind::triangle ? finite_triangle(t[k].p, t[k].height, x)
                                                   : finite_trapezoid(t[k].p, t[k].height, x);
   }
+  return true;
+}
+
+// Flattened: emit inlined into the rule loop (its calls cost as much as the loop).
+[[gnu::flatten]] bool compiled_engine::sparse_rules(state& st) const noexcept {
+  std::uint32_t window[2];
+  double mu[2][max_window];
+  std::uint32_t first[2];
+  if (!sparse_memberships(st, first, window, mu)) return false;
   const block_info& b = m_blocks[0];
   const double* w = m_dense_weight.data() + (b.first_dense / 2);
   const std::uint32_t t1 = m_bins_terms1;
@@ -553,6 +639,55 @@ void compiled_engine::process(state& st, const double* inputs, double* outputs) 
       if (is_gt(degree, 0.0)) emit(st, b, ri, degree);
     }
   }
+  return true;
+}
+
+[[gnu::flatten]] bool compiled_engine::grid_process(state& st, double* outputs) const noexcept {
+  std::uint32_t window[2];
+  double mu[2][max_window];
+  std::uint32_t first[2];
+  if (!sparse_memberships(st, first, window, mu)) return false;
+  const block_info& b = m_blocks[0];
+  const output_info& info = m_outputs[0];
+  const double* w = m_dense_weight.data() + (b.first_dense / 2);
+  const std::uint32_t t1 = m_bins_terms1;
+  // The firing rules' degrees merged per output term, straight from the rules: no activation
+  // is recorded, as nothing else reads them on this path.
+  double* merged = st.merged.data() + info.first_term;
+  std::uint64_t seen = 0;
+  for (std::uint32_t p = 0; p < window[0]; ++p) {
+    const std::uint32_t row = (first[0] + p) * t1 + first[1];
+    for (std::uint32_t q = 0; q < window[1]; ++q) {
+      const std::uint32_t ri = row + q;
+      const double degree = w[ri] * fast_min(mu[0][p], mu[1][q]);
+      if (!is_gt(degree, 0.0)) continue;
+      const std::uint32_t t = m_grid_term[ri];
+      const std::uint64_t bit = std::uint64_t{1} << t;
+      merged[t] = (seen & bit) ? fast_max(merged[t], degree) : degree;
+      seen |= bit;
+    }
+  }
+  double result = 0.0;
+  if (seen != 0) {
+    // The terms in index order (the fold is a Maximum: its order does not change its value).
+    std::uint32_t order[max_fused];
+    double clip_at[max_fused];
+    std::uint32_t distinct = 0, lo = info.stride, hi = 0;
+    for (std::uint64_t left = seen; left != 0; left &= left - 1) {
+      const auto t = static_cast<std::uint32_t>(std::countr_zero(left));
+      order[distinct] = t;
+      clip_at[distinct] = merged[t];
+      ++distinct;
+      const std::uint32_t tb = m_support_begin[info.first_term + t];
+      const std::uint32_t te = m_support_end[info.first_term + t];
+      if (tb < te) {
+        lo = std::min(lo, tb);
+        hi = std::max(hi, te);
+      }
+    }
+    result = clipped_centroid(info, order, clip_at, distinct, lo, hi);
+  }
+  outputs[0] = settle(st, 0, seen != 0, result);
   return true;
 }
 
@@ -645,20 +780,45 @@ void compiled_engine::general_rules(state& st) const noexcept {
 
 double compiled_engine::defuzzify(state& st, std::uint32_t o) const noexcept {
   const output_info& info = m_outputs[o];
+  if (!info.enabled) return st.outputs[o];
+  const bool activated = st.activated_count[o] != 0;
+  double result = 0.0;
+  if (activated) result = info.integral ? integral(st, info, o) : weighted(st, info, o);
+  return settle(st, o, activated, result);
+}
+
+double compiled_engine::settle(state& st, std::uint32_t o, bool activated,
+                               double result) const noexcept {
+  const output_info& info = m_outputs[o];
   double& value = st.outputs[o];
-  if (!info.enabled) return value;
   if (std::isfinite(value)) st.previous[o] = value;
-  double result;
-  if (st.activated_count[o] == 0) {
+  if (!activated)
     result =
         (info.lock_previous && !std::isnan(st.previous[o])) ? st.previous[o] : info.default_value;
-  } else if (info.integral) {
-    result = integral(st, info, o);
-  } else {
-    result = weighted(st, info, o);
-  }
   value = info.lock_range ? clip(result, info.minimum, info.maximum) : result;
   return value;
+}
+
+double compiled_engine::clipped_centroid(const output_info& info, const std::uint32_t* order,
+                                         const double* clip_at, std::uint32_t distinct,
+                                         std::uint32_t lo, std::uint32_t hi) const noexcept {
+  if (lo >= hi) return nan;  // every sample is 0: 0 / 0
+  const double* xs = m_table.data() + info.first_x;
+  const double* rows[max_fused];
+  for (std::uint32_t k = 0; k < distinct; ++k)
+    rows[k] = m_table.data() + info.first_row + static_cast<std::size_t>(order[k]) * info.stride;
+  switch (distinct) {
+    case 1:
+      return fused_centroid<1>(rows, clip_at, xs, lo, hi);
+    case 2:
+      return fused_centroid<2>(rows, clip_at, xs, lo, hi);
+    case 3:
+      return fused_centroid<3>(rows, clip_at, xs, lo, hi);
+    case 4:
+      return fused_centroid<4>(rows, clip_at, xs, lo, hi);
+    default:
+      return fused_centroid<max_fused>(rows, clip_at, xs, lo, hi, distinct);
+  }
 }
 
 double compiled_engine::weighted(const state& st, const output_info& info,
@@ -699,10 +859,9 @@ double compiled_engine::integral(state& st, const output_info& info,
     // samples outside every activated term's support stay 0 and add nothing to the sums.
     double* merged = st.merged.data() + info.first_term;
     std::uint32_t lo = n, hi = 0;
-    // One pass over [lo, hi) folding every distinct activated term into each sample, summed in
-    // sample order. Outside its support a row is <= 0, which leaves the fold (it starts at 0)
-    // as it was, so the terms need no bounds of their own.
-    constexpr std::uint32_t max_fused = 8;
+    // One pass over [lo, hi) folding every distinct activated term into each sample, summed as
+    // fused_centroid does. Outside its support a row is <= 0, which leaves the fold (it starts at
+    // 0) as it was, so the terms need no bounds of their own.
     std::uint32_t order[max_fused];
     std::uint32_t distinct = 0;
     std::uint64_t seen = 0;
@@ -726,25 +885,10 @@ double compiled_engine::integral(state& st, const output_info& info,
       merged[t] = fast_max(merged[t], st.activated_degree[slot]);
     }
     if (fuse && distinct <= max_fused) {
-      if (lo >= hi) return nan;  // every sample is 0: 0 / 0
-      const double* rows[max_fused];
       double clip_at[max_fused];
-      for (std::uint32_t k = 0; k < distinct; ++k) {
-        rows[k] = m_table.data() + info.first_row + static_cast<std::size_t>(order[k]) * n;
+      for (std::uint32_t k = 0; k < distinct; ++k)
         clip_at[k] = merged[order[k]];
-      }
-      switch (distinct) {
-        case 1:
-          return fused_centroid<1>(rows, clip_at, xs, lo, hi);
-        case 2:
-          return fused_centroid<2>(rows, clip_at, xs, lo, hi);
-        case 3:
-          return fused_centroid<3>(rows, clip_at, xs, lo, hi);
-        case 4:
-          return fused_centroid<4>(rows, clip_at, xs, lo, hi);
-        default:
-          return fused_centroid<max_fused>(rows, clip_at, xs, lo, hi, distinct);
-      }
+      return clipped_centroid(info, order, clip_at, distinct, lo, hi);
     }
     lo = n;
     hi = 0;
@@ -769,7 +913,8 @@ double compiled_engine::integral(state& st, const output_info& info,
       const double d = merged[t];
       if (d < 0.0) continue;  // this term is done
       merged[t] = -1.0;
-      const double* row = m_table.data() + info.first_row + static_cast<std::size_t>(t) * n;
+      const double* row =
+          m_table.data() + info.first_row + static_cast<std::size_t>(t) * info.stride;
       const std::uint32_t b = m_support_begin[info.first_term + t];
       const std::uint32_t e = m_support_end[info.first_term + t];
       for (std::uint32_t i = b; i < e; ++i)
@@ -807,14 +952,14 @@ double compiled_engine::integral(state& st, const output_info& info,
         for (std::uint32_t i = 0; i < n; ++i)
           out[i] = compute(agg, out[i], compute(imp, y, d));
       } else {
-        const double* row = m_table.data() + first_row + static_cast<std::size_t>(t) * n;
+        const double* row = m_table.data() + first_row + static_cast<std::size_t>(t) * info.stride;
         for (std::uint32_t i = 0; i < n; ++i)
           out[i] = compute(agg, out[i], compute(imp, row[i], d));
       }
     }
   };
   fold(mu, xs, info.first_row);
-  if (bisector) fold(mu_right, m_table.data() + info.first_right, info.first_right + n);
+  if (bisector) fold(mu_right, m_table.data() + info.first_right, info.first_right + info.stride);
 
   switch (info.defuzz.kind) {
     case defuzzifier_kind::centroid: {

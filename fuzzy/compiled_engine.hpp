@@ -1,6 +1,9 @@
 #pragma once
-// The hot path: a system compiled to flat arrays, giving the same outputs as `engine` (and so as
-// fuzzylite) with no allocation and no virtual call per evaluation.
+// The hot path: a system compiled to flat arrays, giving the outputs of `engine` (and so of
+// fuzzylite) with no allocation and no virtual call per evaluation. A Maximum-of-Minimum Centroid
+// adds its samples in four partial sums instead of in sample order, so it may differ from
+// fuzzylite's in the last bits (about 1e-15 of the output range); the order depends only on the
+// sample indices, so an input gives the same bits on every call, state, thread and machine.
 //
 //   const gnp::fuzzy::compiled_engine fast(gnp::fuzzy::load_system("ballpursuit.fll"));
 //   gnp::fuzzy::compiled_engine::state st = fast.make_state();   // per thread / per robot
@@ -19,7 +22,10 @@
 // path: each input's range is cut into bins, each with the few consecutive terms whose membership
 // can reach the activation threshold there; only those are evaluated, and only the rules of two
 // such terms are looked at (a rule with any other term stays below the threshold and cannot fire).
-// Inputs outside their range or NaN take the general path.
+// When that block's rules each conclude one term of the only output, a Maximum-aggregated Centroid
+// over sampled terms, with Minimum implication, the firing rules' degrees go straight into the
+// per-term clip degrees of the centroid, with no activation recorded in between. Inputs outside
+// their range or NaN take the general path.
 
 #include <cstddef>
 #include <cstdint>
@@ -71,6 +77,8 @@ class compiled_engine {
   }
 
  private:
+  static constexpr std::uint32_t max_window = 4;  ///< sparse path: terms per input and bin
+  static constexpr std::uint32_t max_fused = 16;  ///< activated terms folded in one pass
   struct input_info {
     double minimum, maximum;
     bool lock_range;
@@ -124,7 +132,8 @@ class compiled_engine {
     std::uint32_t first_term, term_count;
     std::uint32_t first_activation;
     std::uint32_t first_x;      ///< sample points in m_table (integral)
-    std::uint32_t first_row;    ///< term rows in m_table, term_count x resolution
+    std::uint32_t stride;       ///< resolution rounded up, the rest zeros: the size of a row
+    std::uint32_t first_row;    ///< term rows in m_table, term_count x stride
     std::uint32_t first_right;  ///< Bisector: right-hand x then term rows
     bool max_min_possible;      ///< Maximum aggregation, sampled terms only, Centroid
   };
@@ -138,7 +147,10 @@ class compiled_engine {
   };
 
   void compile_sparse();
+  bool sparse_memberships(const state& st, std::uint32_t* first, std::uint32_t* window,
+                          double (*mu)[max_window]) const noexcept;
   bool sparse_rules(state& st) const noexcept;
+  bool grid_process(state& st, double* outputs) const noexcept;
   void general_rules(state& st) const noexcept;
   double condition(state& st, const rule_info& r, const block_info& b) const noexcept;
   void emit(state& st, const block_info& b, std::uint32_t rule_in_block,
@@ -146,6 +158,10 @@ class compiled_engine {
   double activation_degree(const state& st, std::uint32_t output,
                            std::uint32_t term) const noexcept;
   double defuzzify(state& st, std::uint32_t o) const noexcept;
+  double settle(state& st, std::uint32_t o, bool activated, double result) const noexcept;
+  double clipped_centroid(const output_info& info, const std::uint32_t* order,
+                          const double* clip_at, std::uint32_t distinct, std::uint32_t lo,
+                          std::uint32_t hi) const noexcept;
   double integral(state& st, const output_info& info, std::uint32_t o) const noexcept;
   double weighted(const state& st, const output_info& info, std::uint32_t o) const noexcept;
 
@@ -168,13 +184,14 @@ class compiled_engine {
   std::vector<double> m_table;  ///< sample points and sampled term memberships
   /// Per output term: [begin, end) sample indices where its membership is > 0.
   std::vector<std::uint32_t> m_support_begin, m_support_end;
-  static constexpr std::uint32_t max_window = 4;
   bool m_sparse = false;
   std::vector<input_bins> m_bins;          ///< per input
   std::vector<std::uint32_t> m_bin_first;  ///< per bin: the first term of its window
   std::vector<std::uint32_t> m_bin_width;  ///< per bin: the terms in its window
   std::uint32_t m_bins_split = 0;          ///< input 1's first term slot
   std::uint32_t m_bins_terms1 = 0;         ///< input 1's terms
+  bool m_grid = false;                     ///< sparse, and the grid path applies
+  std::vector<std::uint32_t> m_grid_term;  ///< per rule: the output term it concludes
   std::size_t m_activation_slots = 0;
   std::size_t m_max_resolution = 0;
   std::size_t m_max_stack = 1;

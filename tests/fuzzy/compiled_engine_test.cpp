@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <thread>
 
@@ -152,6 +154,68 @@ TEST(CompiledEngine, StatesAreIndependentAndRestartForgetsPreviousValues) {
   a.restart();
   fast.process(a, none, out_a.data());
   EXPECT_TRUE(std::isnan(out_a[0]));
+}
+
+// The compiled engine sums a centroid's samples in partial sums (not in sample order as
+// fuzzylite and the interpreted engine do): the results stay within the oracle's tolerance of the
+// in-order sums, and an input gives the same bits however often, in whichever state and thread.
+TEST(CompiledEngine, CentroidPartialSumsStayCloseToTheInOrderSumsAndRepeatBitForBit) {
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (const auto& path : test::oracle_systems()) {
+    SCOPED_TRACE(path.filename().string());
+    const fuzzy::system s = read_fll_file(path.string());
+    engine slow(s);
+    const compiled_engine fast(s);
+    const auto rows = test::random_inputs(s, 5000, 11);
+    const std::size_t no = fast.output_count();
+    auto st = fast.make_state();
+    std::vector<double> first(rows.size() * no), again(no);
+    double worst = 0.0;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      for (std::size_t i = 0; i < rows[r].size(); ++i)
+        slow.set_input(i, rows[r][i]);
+      slow.process();
+      auto before = st;
+      fast.process(st, rows[r].data(), &first[r * no]);
+      fast.process(before, rows[r].data(), again.data());
+      for (std::size_t o = 0; o < no; ++o) {
+        const double v = first[r * no + o], ref = slow.output(o);
+        const double range = s.outputs[o].maximum - s.outputs[o].minimum;
+        ASSERT_TRUE(test::close(v, ref, range)) << "row " << r << " output " << o;
+        if (!std::isnan(v) && !std::isnan(ref))
+          worst = std::max(worst, std::abs(v - ref) / std::max(range, 1e-300));
+        ASSERT_EQ(bits(again[o]), bits(v)) << "row " << r << " output " << o << " (copied state)";
+      }
+    }
+    EXPECT_LE(worst, 1e-12) << "the partial sums differ in the last bits only";
+
+    bool previous = false;
+    for (const auto& v : s.outputs)
+      previous = previous || v.lock_previous;
+    if (previous) continue;  // an output then depends on the calls before
+    // Again in reverse order, and in other threads, each with its state.
+    for (std::size_t r = rows.size(); r-- > 0;) {
+      fast.process(st, rows[r].data(), again.data());
+      for (std::size_t o = 0; o < no; ++o)
+        ASSERT_EQ(bits(again[o]), bits(first[r * no + o])) << "row " << r << " output " << o;
+    }
+    std::vector<int> mismatches(2, 0);
+    std::vector<std::thread> threads;
+    for (int& m : mismatches)
+      threads.emplace_back([&fast, &rows, &first, &bits, &m, no] {
+        auto own = fast.make_state();
+        std::vector<double> v(no);
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+          fast.process(own, rows[r].data(), v.data());
+          for (std::size_t o = 0; o < no; ++o)
+            m += bits(v[o]) != bits(first[r * no + o]) ? 1 : 0;
+        }
+      });
+    for (auto& t : threads)
+      t.join();
+    for (int m : mismatches)
+      EXPECT_EQ(m, 0);
+  }
 }
 
 TEST(CompiledEngine, BallPursuitSteersTowardsTheBall) {
