@@ -71,9 +71,10 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
   ctest --test-dir build/tsan --output-on-failure -j "$jobs" -R 'Parallel|Threads|Cli'
 
 stage "fuzz"
-# The libFuzzer targets of the address,undefined build: their kept regression inputs, then 30 s
-# of fuzzing each (docs/fuzzing.md).
-GNP_FUZZ_BUILD=build/asan scripts/fuzz.sh
+# The libFuzzer targets of the address,undefined build: their kept regression inputs, then 20 s
+# of fuzzing each (docs/fuzzing.md). At -O1 that is 3 to 8 times the executions the 30 s of the
+# -O0 build of scripts/fuzz.sh used to run, and keeps the command under 15 minutes.
+GNP_FUZZ_BUILD=build/asan scripts/fuzz.sh 20
 
 stage "done"
 echo "== all test builds passed ($(date +%T)); wall time per stage:"
