@@ -1,5 +1,8 @@
 #include "cli/flag_values.hpp"
 
+#include <iostream>
+
+#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 
@@ -13,6 +16,13 @@ nlohmann::json plugin_flag(const std::string& text, const std::string& flag) {
     // Not only syntax errors: a number no double holds (1e400) is an out_of_range error.
     throw input_error(flag, "not a plug-in id or valid JSON: " + json_error_text(e));
   }
+}
+
+sim::controller_ptr controller_flag(const nlohmann::json& resolved) {
+  sim::controller_ptr c = sim::controller_registry().create(resolved, "--controller");
+  control::model_store models({}, &std::cerr);
+  c->bind_models(models);
+  return c;
 }
 
 sim::world_def world_flag(const std::string& file) {

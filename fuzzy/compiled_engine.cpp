@@ -678,12 +678,7 @@ bool compiled_engine::sparse_memberships(const state& st, std::uint32_t* first,
       order[distinct] = t;
       clip_at[distinct] = merged[t];
       ++distinct;
-      const std::uint32_t tb = m_support_begin[info.first_term + t];
-      const std::uint32_t te = m_support_end[info.first_term + t];
-      if (tb < te) {
-        lo = std::min(lo, tb);
-        hi = std::max(hi, te);
-      }
+      widen_to_support(info.first_term + t, lo, hi);
     }
     result = clipped_centroid(info, order, clip_at, distinct, lo, hi);
   }
@@ -875,12 +870,7 @@ double compiled_engine::integral(state& st, const output_info& info,
         merged[t] = 0.0;
         if (distinct < max_fused) order[distinct] = t;
         ++distinct;
-        const std::uint32_t b = m_support_begin[info.first_term + t];
-        const std::uint32_t e = m_support_end[info.first_term + t];
-        if (b < e) {
-          lo = std::min(lo, b);
-          hi = std::max(hi, e);
-        }
+        widen_to_support(info.first_term + t, lo, hi);
       }
       merged[t] = fast_max(merged[t], st.activated_degree[slot]);
     }
@@ -898,12 +888,7 @@ double compiled_engine::integral(state& st, const output_info& info,
       const std::uint32_t slot = info.first_activation + a;
       const std::uint32_t t = st.activated_term[slot];
       merged[t] = fast_max(merged[t], st.activated_degree[slot]);
-      const std::uint32_t b = m_support_begin[info.first_term + t];
-      const std::uint32_t e = m_support_end[info.first_term + t];
-      if (b < e) {
-        lo = std::min(lo, b);
-        hi = std::max(hi, e);
-      }
+      widen_to_support(info.first_term + t, lo, hi);
     }
     if (lo >= hi) return nan;  // every sample is 0: 0 / 0
     for (std::uint32_t i = lo; i < hi; ++i)

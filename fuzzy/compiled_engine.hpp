@@ -159,6 +159,14 @@ class compiled_engine {
                            std::uint32_t term) const noexcept;
   double defuzzify(state& st, std::uint32_t o) const noexcept;
   double settle(state& st, std::uint32_t o, bool activated, double result) const noexcept;
+  /// Widens [lo, hi) to the samples where output term `term` (flattened) is above 0.
+  void widen_to_support(std::uint32_t term, std::uint32_t& lo, std::uint32_t& hi) const noexcept {
+    const std::uint32_t b = m_support_begin[term], e = m_support_end[term];
+    if (b < e) {
+      lo = b < lo ? b : lo;
+      hi = e > hi ? e : hi;
+    }
+  }
   double clipped_centroid(const output_info& info, const std::uint32_t* order,
                           const double* clip_at, std::uint32_t distinct, std::uint32_t lo,
                           std::uint32_t hi) const noexcept;

@@ -24,7 +24,6 @@
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
 #include "control/model.hpp"
-#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "sim/controller.hpp"
@@ -72,11 +71,7 @@ controller_source resolve_controller(const eval_options& o) {
                       "FILE or a run directory");
   const nlohmann::json spec =
       sim::controller_registry().resolve(plugin_flag(o.controller, "--controller"), "--controller");
-  sim::controller_ptr c = sim::controller_registry().create(spec, "--controller");
-  // A `trained` controller is trained here, in memory.
-  control::model_store models({}, &std::cerr);
-  c->bind_models(models);
-  return {spec, std::move(c)};
+  return {spec, controller_flag(spec)};
 }
 
 struct eval_batch {

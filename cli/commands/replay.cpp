@@ -20,7 +20,6 @@
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
 #include "control/model.hpp"
-#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "evo/gnp_program.hpp"
 #include "evo/graph_export.hpp"
@@ -124,10 +123,7 @@ source controller_source(const replay_options& o) {
   }
   source s;
   s.spec = spec;
-  s.controller = sim::controller_registry().create(spec, "--controller");
-  // A `trained` controller is trained here, in memory.
-  control::model_store models({}, &std::cerr);
-  s.controller->bind_models(models);
+  s.controller = controller_flag(spec);
   return s;
 }
 

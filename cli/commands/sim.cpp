@@ -14,7 +14,6 @@
 
 #include "cli/command.hpp"
 #include "cli/flag_values.hpp"
-#include "control/model_store.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "sim/controller.hpp"
@@ -87,11 +86,7 @@ int run_sim(const sim_options& o) {
 
   const nlohmann::json controller_spec =
       sim::controller_registry().resolve(plugin_flag(o.controller, "--controller"), "--controller");
-  const sim::controller_ptr controller =
-      sim::controller_registry().create(controller_spec, "--controller");
-  // A `trained` controller is trained here, in memory.
-  control::model_store models({}, &std::cerr);
-  controller->bind_models(models);
+  const sim::controller_ptr controller = controller_flag(controller_spec);
   nlohmann::json scenario_spec;
   sim::scenario_ptr scenario;
   if (!o.start.empty()) {

@@ -9,6 +9,18 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 command -v fuzzylite > /dev/null || { echo "the fuzzylite command is missing"; exit 1; }
 
+# Runs `gnp fuzzy eval ARGS...`, which must exit with status 2 and a message containing WANT.
+refused() {  # what, want, args...
+  local what=$1 want=$2 msg status=0
+  shift 2
+  msg="$("$gnp" fuzzy eval "$@" 2>&1 > /dev/null)" || status=$?
+  [ "$status" -eq 2 ] || { echo "$what exited with $status, expected 2"; exit 1; }
+  case "$msg" in
+    *"$want"*) ;;
+    *) echo "unexpected message: $msg"; exit 1 ;;
+  esac
+}
+
 sys="$src/tests/data/fuzzy/ballpursuit_res100.fll"
 "$gnp" fuzzy eval "$sys" --grid 7 --out "$tmp/ours.fld"
 fuzzylite -i "$sys" -of fld -values 7 -scope EachVariable -decimals 9 -o "$tmp/ref.fld" < /dev/null > /dev/null
@@ -23,15 +35,7 @@ diff "$tmp/ours_rows.fld" "$tmp/ref_rows.fld" > /dev/null || {
 
 # Bad FLL: status 2, file and line in the message.
 printf 'Engine: e\nInputVariable: x\n  term: NL Triangel 0 1 2\n' > "$tmp/bad.fll"
-set +e
-msg="$("$gnp" fuzzy eval "$tmp/bad.fll" 2>&1 > /dev/null)"
-status=$?
-set -e
-[ "$status" -eq 2 ] || { echo "bad FLL exited with $status, expected 2"; exit 1; }
-case "$msg" in
-  *"bad.fll:3: expected a term type after 'term: NL', got 'Triangel'"*) ;;
-  *) echo "unexpected message: $msg"; exit 1 ;;
-esac
+refused "bad FLL" "bad.fll:3: expected a term type after 'term: NL', got 'Triangel'" "$tmp/bad.fll"
 
 # Function terms (inputs, Mamdani and Takagi-Sugeno outputs, chained outputs): same text too.
 fsys="$src/tests/data/fuzzy/function_terms.fll"
@@ -42,19 +46,8 @@ diff "$tmp/ours_f.fld" "$tmp/ref_f.fld" > /dev/null || {
 
 # A bad formula: status 2, file, line and term in the message.
 printf 'Engine: e\nInputVariable: x\n  range: 0 1\n  term: f Function sin(x\n' > "$tmp/badf.fll"
-set +e
-msg="$("$gnp" fuzzy eval "$tmp/badf.fll" 2>&1 > /dev/null)"
-status=$?
-set -e
-[ "$status" -eq 2 ] || { echo "bad formula exited with $status, expected 2"; exit 1; }
-case "$msg" in
-  *"badf.fll:4: term 'f': bad Function formula 'sin(x': muParser: Missing parenthesis"*) ;;
-  *) echo "unexpected message: $msg"; exit 1 ;;
-esac
+refused "bad formula" "badf.fll:4: term 'f': bad Function formula 'sin(x': muParser: Missing parenthesis" \
+  "$tmp/badf.fll"
 
-set +e
-"$gnp" fuzzy eval "$sys" --grid 0 > /dev/null 2>&1
-status=$?
-set -e
-[ "$status" -eq 2 ] || { echo "--grid 0 exited with $status, expected 2"; exit 1; }
+refused "--grid 0" "--grid" "$sys" --grid 0
 echo ok
