@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz/, docs/fuzzing.md) with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer, replays the inputs kept under fuzz/regressions/TARGET/, then fuzzes
-# every target for SECONDS (default 30), two at a time, from its seed corpus, and prints the
-# seconds and executions of each. Fails if a regression input or the fuzzing finds a crash, a
+# every target for SECONDS (default 30), two processes at a time, from its seed corpus (with an
+# odd number of targets the last runs as two processes of SECONDS/2), and prints the seconds and
+# executions of each. Fails if a regression input or the fuzzing finds a crash, a
 # sanitizer report, a leak or an exception other than gnp::input_error; the input that did it is
 # left in build/fuzz/artifacts/TARGET/.
 # Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] [GNP_FUZZ_BUILD=DIR] scripts/fuzz.sh [SECONDS]
@@ -60,38 +61,57 @@ seeds() {  # target
   esac
 }
 
+# Jobs of "target part seconds", run two at a time. With an odd number of targets the last one
+# runs as two processes of half the time each, side by side on one corpus, so that no core idles
+# through a round of its own.
+jobs_list=()
+for ((i = 0; i < ${#targets[@]}; ++i)); do
+  if ((i == ${#targets[@]} - 1 && ${#targets[@]} % 2 == 1)); then
+    half=$(((seconds + 1) / 2))
+    jobs_list+=("${targets[i]} 1 $half" "${targets[i]} 2 $half")
+  else
+    jobs_list+=("${targets[i]} 0 $seconds")
+  fi
+done
+
 declare -A started pid_of
-run() {  # target
-  local t=$1 seed_dir=$build/fuzz/seeds/$1 corpus=$build/fuzz/corpus/$1
-  rm -rf "$seed_dir" "$corpus"
-  mkdir -p "$seed_dir" "$corpus" "$build/fuzz/artifacts/$t"
-  # shellcheck disable=SC2046
-  cp $(seeds "$t") "$seed_dir"/
-  started[$t]=$SECONDS
-  "$build/fuzz/${t}_fuzz" "$corpus" "$seed_dir" -max_total_time="$seconds" -timeout=60 \
-    -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$t/" \
-    >"$build/fuzz/$t.log" 2>&1 &
-  pid_of[$!]=$t
+run() {  # target, part (0: whole; 1, 2: halves), seconds
+  local t=$1 part=$2 secs=$3 seed_dir=$build/fuzz/seeds/$1 corpus=$build/fuzz/corpus/$1
+  local log=$build/fuzz/$t.log
+  ((part == 2)) && log=$build/fuzz/$t.2.log
+  if ((part < 2)); then
+    rm -rf "$seed_dir" "$corpus"
+    mkdir -p "$seed_dir" "$corpus" "$build/fuzz/artifacts/$t"
+    # shellcheck disable=SC2046
+    cp $(seeds "$t") "$seed_dir"/
+  fi
+  "$build/fuzz/${t}_fuzz" "$corpus" "$seed_dir" -max_total_time="$secs" -timeout=60 \
+    -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$t/" >"$log" 2>&1 &
+  pid_of[$!]="$t $part $log"
+  started[$!]=$SECONDS
 }
 finished() {  # pid status
-  local t=${pid_of[$1]}
-  local runs
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz/$t.log" | tail -n 1)
-  printf '  %-12s %4d s %10s executions\n' "$t" $((SECONDS - started[$t])) "${runs:-?}"
+  local t part log runs name
+  read -r t part log <<<"${pid_of[$1]}"
+  name=$t
+  ((part > 0)) && name="$t ($part/2)"
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  printf '  %-16s %4d s %10s executions\n' "$name" $((SECONDS - started[$1])) "${runs:-?}"
   if (($2 != 0)); then
-    tail -n 40 "$build/fuzz/$t.log"
-    echo "fuzz: $t found a problem (log: $build/fuzz/$t.log, input in $build/fuzz/artifacts/$t/)"
+    tail -n 40 "$log"
+    echo "fuzz: $t found a problem (log: $log, input in $build/fuzz/artifacts/$t/)"
     status=1
   fi
 }
 
 fuzz_start=$SECONDS
-echo "fuzzing each target for $seconds s, two at a time:"
-pending=("${targets[@]}")
+echo "fuzzing each target for $seconds s, two processes at a time:"
+pending=("${jobs_list[@]}")
 running=0
 while ((${#pending[@]} || running)); do
   if ((${#pending[@]})) && ((running < 2)); then
-    run "${pending[0]}"
+    # shellcheck disable=SC2086
+    run ${pending[0]}
     pending=("${pending[@]:1}")
     running=$((running + 1))
     continue
