@@ -13,7 +13,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -22,18 +21,9 @@
 #include "core/error.hpp"
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
-#include "core/rng.hpp"
 #include "sim/controller.hpp"
 #include "soccer/run_directory.hpp"
-
-namespace gnp::sim {
-// Commands in failure messages as numbers, not bytes.
-void PrintTo(const command& c, std::ostream* os) {
-  *os << (c.mode == command_mode::wheels ? "wheels(" : "steer(")
-      << (c.mode == command_mode::wheels ? c.left_mps : c.speed_mps) << ", "
-      << (c.mode == command_mode::wheels ? c.right_mps : c.steer_deg) << ")";
-}
-}  // namespace gnp::sim
+#include "tests/integration/conformance_support.hpp"
 
 namespace gnp {
 namespace {
@@ -103,26 +93,6 @@ sim::controller_ptr make(const json& spec, model_source& models) {
   return c;
 }
 
-/// Observations anywhere in the field's ranges, and past them.
-sim::observation random_observation(rng& r, std::uint64_t step) {
-  sim::observation o;
-  o.step = step;
-  o.time_s = static_cast<double>(step) / 60.0;
-  o.ball_angle_deg = r.uniform(-180.0, 180.0);
-  o.ball_distance_m = r.uniform(0.0, 2.5);
-  o.wall_angle_deg = r.uniform(-180.0, 180.0);
-  o.wall_distance_m = r.uniform(0.0, 0.8);
-  o.wall_clearance_m = r.uniform(0.0, 0.7);
-  o.heading_deg = r.uniform(-360.0, 360.0);
-  o.speed_mps = r.uniform(-1.5, 1.5);
-  o.turn_rate_dps = r.uniform(-900.0, 900.0);
-  o.robot_x_m = r.uniform(-0.1, 1.6);
-  o.robot_y_m = r.uniform(-0.1, 1.4);
-  o.ball_x_m = r.uniform(0.0, 1.5);
-  o.ball_y_m = r.uniform(0.0, 1.3);
-  return o;
-}
-
 sim::episode_context context(std::uint64_t seed) {
   sim::episode_context ctx;
   ctx.seed = seed;
@@ -149,7 +119,7 @@ TEST_P(ControllerConformance, CloneDrivesIdenticallyAndResetRestartsTheSequence)
   rng r = rng::stream(7, {tag("conformance")});
   std::vector<sim::observation> obs;
   for (std::uint64_t i = 0; i < steps; ++i)
-    obs.push_back(random_observation(r, i));
+    obs.push_back(conformance::random_observation(r, i));
   std::vector<sim::command> first;
   sim::controller_ptr b;
   for (const auto& o : obs) {
@@ -171,7 +141,7 @@ TEST_P(ControllerConformance, TheSameSpecAndSeedGiveTheSameCommands) {
   b->reset(context(9));
   rng r = rng::stream(8, {tag("conformance")});
   for (std::uint64_t i = 0; i < 37; ++i) {
-    const sim::observation o = random_observation(r, i);
+    const sim::observation o = conformance::random_observation(r, i);
     EXPECT_EQ(a->act(o), b->act(o)) << GetParam() << " step " << i;
   }
 }
@@ -182,12 +152,12 @@ TEST_P(ControllerConformance, CommandsAreFiniteOnRandomObservations) {
   for (std::uint64_t episode = 0; episode < 3; ++episode) {
     c->reset(context(episode));
     const bool learns = c->learns();
-    sim::observation o = random_observation(r, 0);
+    sim::observation o = conformance::random_observation(r, 0);
     for (std::uint64_t i = 0; i < 100; ++i) {
       const sim::command cmd = c->act(o);
       for (const double v : {cmd.left_mps, cmd.right_mps, cmd.speed_mps, cmd.steer_deg})
         ASSERT_TRUE(std::isfinite(v)) << GetParam() << " episode " << episode << " step " << i;
-      o = random_observation(r, i + 1);
+      o = conformance::random_observation(r, i + 1);
       if (learns) c->learn(o, r.uniform(-1.0, 1.0));
     }
     c->end_episode(o);
@@ -216,10 +186,7 @@ TEST_P(ControllerConformance, AParameterItDoesNotHaveIsRefusedByName) {
 INSTANTIATE_TEST_SUITE_P(Registered, ControllerConformance,
                          ::testing::ValuesIn(sim::controller_registry().ids()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
+                           return conformance::id_test_name(info.param);
                          });
 
 }  // namespace

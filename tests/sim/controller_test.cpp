@@ -7,32 +7,8 @@
 namespace gnp::sim {
 namespace {
 
-// Every registered controller follows the contract: builds from its defaults, clones into an
-// independent copy that gives the same commands, and is deterministic after reset.
-TEST(Controller, ConformanceOfEveryRegisteredController) {
-  for (const auto& id : controller_registry().ids()) {
-    const controller_ptr a = controller_registry().create(id, "controller");
-    episode_context ctx;
-    ctx.seed = 3;
-    ctx.episode_index = 1;
-    a->reset(ctx);
-    const controller_ptr b = a->clone();
-    observation o;
-    for (int i = 0; i < 50; ++i) {
-      o.step = static_cast<std::uint64_t>(i);
-      o.ball_angle_deg = -170.0 + 7.0 * i;
-      o.ball_distance_m = 0.5;
-      EXPECT_EQ(a->act(o), b->act(o)) << id << " step " << i;
-    }
-    // reset restarts the same sequence.
-    a->reset(ctx);
-    const controller_ptr c = controller_registry().create(id, "controller");
-    c->reset(ctx);
-    for (int i = 0; i < 20; ++i)
-      EXPECT_EQ(a->act(o), c->act(o)) << id;
-    EXPECT_NO_THROW(a->from_json(a->to_json())) << id;
-  }
-}
+// The contract on every registered controller, with all of them linked in:
+// tests/integration/controller_conformance_test.cpp.
 
 TEST(Controller, NoLearnedStateByDefault) {
   const controller_ptr idle = controller_registry().create("idle", "controller");

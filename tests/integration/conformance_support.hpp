@@ -1,0 +1,59 @@
+#pragma once
+// What the conformance suites of tests/integration share: random observations anywhere in the
+// field's ranges and past them, random commands, test names of plug-in ids, and commands printed
+// as numbers in failure messages.
+
+#include <cctype>
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "core/rng.hpp"
+#include "sim/command.hpp"
+#include "sim/observation.hpp"
+
+namespace gnp::sim {
+inline void PrintTo(const command& c, std::ostream* os) {
+  *os << (c.mode == command_mode::wheels ? "wheels(" : "steer(")
+      << (c.mode == command_mode::wheels ? c.left_mps : c.speed_mps) << ", "
+      << (c.mode == command_mode::wheels ? c.right_mps : c.steer_deg) << ")";
+}
+}  // namespace gnp::sim
+
+namespace gnp::conformance {
+
+inline sim::observation random_observation(rng& r, std::uint64_t step) {
+  sim::observation o;
+  o.step = step;
+  o.time_s = static_cast<double>(step) / 60.0;
+  o.ball_angle_deg = r.uniform(-180.0, 180.0);
+  o.ball_distance_m = r.uniform(0.0, 2.5);
+  o.wall_angle_deg = r.uniform(-180.0, 180.0);
+  o.wall_distance_m = r.uniform(0.0, 0.8);
+  o.wall_clearance_m = r.uniform(0.0, 0.7);
+  o.heading_deg = r.uniform(-360.0, 360.0);
+  o.speed_mps = r.uniform(-1.5, 1.5);
+  o.turn_rate_dps = r.uniform(-900.0, 900.0);
+  o.robot_x_m = r.uniform(-0.1, 1.6);
+  o.robot_y_m = r.uniform(-0.1, 1.4);
+  o.ball_x_m = r.uniform(0.0, 1.5);
+  o.ball_y_m = r.uniform(0.0, 1.3);
+  o.events.ball_reached = r.uniform() < 0.05;
+  o.events.wall_contact = r.uniform() < 0.05;
+  return o;
+}
+
+inline sim::command random_command(rng& r) {
+  return r.uniform() < 0.5 ? sim::command::wheels(r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0))
+                           : sim::command::steer(r.uniform(-1.0, 1.0), r.uniform(-20.0, 20.0));
+}
+
+/// A registered id as a test name (GoogleTest allows letters, digits and '_' only).
+inline std::string id_test_name(const std::string& id) {
+  std::string name = id;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+}  // namespace gnp::conformance
