@@ -21,28 +21,33 @@ refused() {  # what, want, args...
   esac
 }
 
+# Fails unless the files OURS and the fuzzylite command's REF hold the same text.
+same_text() {  # what, ours, ref
+  diff "$2" "$3" > /dev/null || { echo "$1 differs from fuzzylite"; diff "$2" "$3" | head; exit 1; }
+}
+
+# The FLD grid of a system, VALUES points per input, from gnp and from fuzzylite.
+same_grid() {  # what, system, values
+  "$gnp" fuzzy eval "$2" --grid "$3" --out "$tmp/ours_grid.fld"
+  fuzzylite -i "$2" -of fld -values "$3" -scope EachVariable -decimals 9 -o "$tmp/ref_grid.fld" \
+    < /dev/null > /dev/null
+  same_text "$1" "$tmp/ours_grid.fld" "$tmp/ref_grid.fld"
+}
+
 sys="$src/tests/data/fuzzy/ballpursuit_res100.fll"
-"$gnp" fuzzy eval "$sys" --grid 7 --out "$tmp/ours.fld"
-fuzzylite -i "$sys" -of fld -values 7 -scope EachVariable -decimals 9 -o "$tmp/ref.fld" < /dev/null > /dev/null
-diff "$tmp/ours.fld" "$tmp/ref.fld" > /dev/null || {
-  echo "grid output differs from fuzzylite"; diff "$tmp/ours.fld" "$tmp/ref.fld" | head; exit 1; }
+same_grid "grid output" "$sys" 7
 
 printf 'angle distance\n10 20\n-500 30\n# comment\n170.5 199\n' > "$tmp/in.fld"
 "$gnp" fuzzy eval "$sys" --inputs "$tmp/in.fld" --decimals 6 > "$tmp/ours_rows.fld"
 fuzzylite -i "$sys" -of fld -d "$tmp/in.fld" -decimals 6 -o "$tmp/ref_rows.fld" < /dev/null > /dev/null
-diff "$tmp/ours_rows.fld" "$tmp/ref_rows.fld" > /dev/null || {
-  echo "row output differs from fuzzylite"; diff "$tmp/ours_rows.fld" "$tmp/ref_rows.fld"; exit 1; }
+same_text "row output" "$tmp/ours_rows.fld" "$tmp/ref_rows.fld"
 
 # Bad FLL: status 2, file and line in the message.
 printf 'Engine: e\nInputVariable: x\n  term: NL Triangel 0 1 2\n' > "$tmp/bad.fll"
 refused "bad FLL" "bad.fll:3: expected a term type after 'term: NL', got 'Triangel'" "$tmp/bad.fll"
 
 # Function terms (inputs, Mamdani and Takagi-Sugeno outputs, chained outputs): same text too.
-fsys="$src/tests/data/fuzzy/function_terms.fll"
-"$gnp" fuzzy eval "$fsys" --grid 5 --out "$tmp/ours_f.fld"
-fuzzylite -i "$fsys" -of fld -values 5 -scope EachVariable -decimals 9 -o "$tmp/ref_f.fld" < /dev/null > /dev/null
-diff "$tmp/ours_f.fld" "$tmp/ref_f.fld" > /dev/null || {
-  echo "Function terms differ from fuzzylite"; diff "$tmp/ours_f.fld" "$tmp/ref_f.fld" | head; exit 1; }
+same_grid "Function terms" "$src/tests/data/fuzzy/function_terms.fll" 5
 
 # A bad formula: status 2, file, line and term in the message.
 printf 'Engine: e\nInputVariable: x\n  range: 0 1\n  term: f Function sin(x\n' > "$tmp/badf.fll"

@@ -1,13 +1,19 @@
 #pragma once
 // What the conformance suites of tests/integration share: random observations anywhere in the
-// field's ranges and past them, random commands, test names of plug-in ids, and commands printed
-// as numbers in failure messages.
+// field's ranges and past them, random commands, the unknown-parameter check, test names of
+// plug-in ids, and commands printed as numbers in failure messages.
 
 #include <cctype>
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <utility>
 
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "sim/command.hpp"
 #include "sim/observation.hpp"
@@ -46,6 +52,27 @@ inline sim::observation random_observation(rng& r, std::uint64_t step) {
 inline sim::command random_command(rng& r) {
   return r.uniform() < 0.5 ? sim::command::wheels(r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0))
                            : sim::command::steer(r.uniform(-1.0, 1.0), r.uniform(-20.0, 20.0));
+}
+
+/// Building `spec` (an id, or {id, params}) of `reg` with a parameter it does not have fails,
+/// naming the parameter under `where`.
+template <class Registry>
+void refuses_an_unknown_parameter(const Registry& reg, nlohmann::json spec,
+                                  const std::string& where) {
+  if (spec.is_string()) {
+    nlohmann::json object = nlohmann::json::object();
+    object["id"] = spec.get<std::string>();
+    object["params"] = nlohmann::json::object();
+    spec = std::move(object);
+  }
+  spec["params"]["no_such_parameter"] = 1;
+  const std::string id = spec.at("id").get<std::string>();
+  try {
+    (void)reg.create(spec, where);
+    ADD_FAILURE() << id << " accepted a parameter it does not have";
+  } catch (const input_error& e) {
+    EXPECT_EQ(e.where(), where + ".params.no_such_parameter") << id << ": " << e.what();
+  }
 }
 
 /// A registered id as a test name (GoogleTest allows letters, digits and '_' only).

@@ -18,7 +18,6 @@
 
 #include "control/model_store.hpp"
 #include "control/trainer.hpp"
-#include "core/error.hpp"
 #include "core/experiment.hpp"
 #include "core/json_io.hpp"
 #include "sim/controller.hpp"
@@ -173,14 +172,7 @@ TEST_P(ControllerConformance, LearnedStateRoundTrips) {
 }
 
 TEST_P(ControllerConformance, AParameterItDoesNotHaveIsRefusedByName) {
-  json bad = spec();
-  bad["params"]["no_such_parameter"] = 1;
-  try {
-    make(bad, models);
-    FAIL() << GetParam() << " accepted a parameter it does not have";
-  } catch (const input_error& e) {
-    EXPECT_EQ(e.where(), "controller.params.no_such_parameter") << GetParam() << ": " << e.what();
-  }
+  conformance::refuses_an_unknown_parameter(sim::controller_registry(), spec(), "controller");
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, ControllerConformance,

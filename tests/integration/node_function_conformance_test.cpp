@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "control/model_store.hpp"
-#include "core/error.hpp"
 #include "evo/node_function.hpp"
 #include "tests/integration/conformance_support.hpp"
 
@@ -97,12 +96,7 @@ TEST_P(NodeFunctionConformance, FiniteOnRandomStepsAndTheSameFromACloneAndAFresh
 }
 
 TEST_P(NodeFunctionConformance, AParameterItDoesNotHaveIsRefusedByName) {
-  try {
-    make(json{{"id", GetParam()}, {"params", {{"no_such_parameter", 1}}}});
-    FAIL() << GetParam() << " accepted a parameter it does not have";
-  } catch (const input_error& e) {
-    EXPECT_EQ(e.where(), "node.params.no_such_parameter") << GetParam() << ": " << e.what();
-  }
+  conformance::refuses_an_unknown_parameter(evo::node_function_registry(), GetParam(), "node");
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, NodeFunctionConformance,

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "control/reward.hpp"
-#include "core/error.hpp"
 #include "fitness/reward_function.hpp"
 #include "tests/integration/conformance_support.hpp"
 
@@ -43,16 +42,6 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   return conformance::id_test_name(info.param);
 }
 
-template <class Registry>
-void refuses_an_unknown_parameter(const Registry& reg, const std::string& id) {
-  try {
-    reg.create(json{{"id", id}, {"params", {{"no_such_parameter", 1}}}}, "reward");
-    FAIL() << id << " accepted a parameter it does not have";
-  } catch (const input_error& e) {
-    EXPECT_EQ(e.where(), "reward.params.no_such_parameter") << id << ": " << e.what();
-  }
-}
-
 struct ControlRewardConformance : ::testing::TestWithParam<std::string> {};
 
 TEST_P(ControlRewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetweenSteps) {
@@ -72,7 +61,7 @@ TEST_P(ControlRewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetwee
 }
 
 TEST_P(ControlRewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
-  refuses_an_unknown_parameter(control::reward_registry(), GetParam());
+  conformance::refuses_an_unknown_parameter(control::reward_registry(), GetParam(), "reward");
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, ControlRewardConformance,
@@ -100,7 +89,7 @@ TEST_P(StepRewardConformance, FiniteAndTheSameFromAClone) {
 }
 
 TEST_P(StepRewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
-  refuses_an_unknown_parameter(fitness::reward_registry(), GetParam());
+  conformance::refuses_an_unknown_parameter(fitness::reward_registry(), GetParam(), "reward");
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, StepRewardConformance,
