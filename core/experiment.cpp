@@ -127,8 +127,38 @@ nlohmann::json resolve_common_fields(const nlohmann::json& config) {
   return out;
 }
 
+namespace {
+
+// JSON text cannot hold a string that is not UTF-8, but a document decoded from CBOR (a
+// checkpoint's config) can; such a config would resolve and then fail wherever it is written or
+// hashed, so it is refused here, at the field.
+void check_utf8(const nlohmann::json& j, const std::string& path) {
+  const auto valid = [](const std::string& text) {
+    try {
+      (void)nlohmann::json(text).dump();
+      return true;
+    } catch (const nlohmann::json::type_error&) {
+      return false;
+    }
+  };
+  if (j.is_string()) {
+    if (!valid(j.get_ref<const std::string&>())) throw input_error(path, "is not valid UTF-8 text");
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      if (!valid(key)) throw input_error(path, "holds a key that is not valid UTF-8 text");
+      check_utf8(value, join_path(path, key));
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      check_utf8(j[i], join_path(path, i));
+  }
+}
+
+}  // namespace
+
 nlohmann::json resolve_config(const nlohmann::json& config) {
   if (!config.is_object()) throw input_error("", "a config must be a JSON object");
+  check_utf8(config, "");
   if (!config.contains("genome")) throw input_error("genome", "is required");
   const plugin_ref genome = parse_plugin_ref(config.at("genome"), "genome");
   const auto it = experiment_kinds().find(genome.id);

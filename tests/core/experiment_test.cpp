@@ -66,6 +66,16 @@ TEST(Experiment, BadConfigsNameTheField) {
             "mutation_offspring must equal population_size 10, got 6");
 }
 
+TEST(Experiment, TextThatIsNotUtf8IsRefusedAtItsField) {
+  // Only a document decoded from CBOR can hold such a string (JSON text cannot).
+  auto c = base();
+  c["description"] = std::string("caf\xe9");
+  EXPECT_EQ(error_of(c), "description: is not valid UTF-8 text");
+  c = base();
+  c["genome"]["params"][std::string("dim\x8e")] = 3;
+  EXPECT_EQ(error_of(c), "genome.params: holds a key that is not valid UTF-8 text");
+}
+
 TEST(Experiment, MovesOnUsedGenesNeedAnEvaluationBeforeThemInTheSameGeneration) {
   // What an evaluation used is not in a checkpoint: a resume after a checkpoint between the
   // evaluation and the hill-climbing would move other genes.
