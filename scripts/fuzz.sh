@@ -6,7 +6,7 @@
 # executions of each. Fails if a regression input or the fuzzing finds a crash, a
 # sanitizer report, a leak or an exception other than gnp::input_error; the input that did it is
 # left in build/fuzz/artifacts/TARGET/.
-# Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] [GNP_FUZZ_BUILD=DIR] scripts/fuzz.sh [SECONDS]
+# Usage: [GNP_FUZZ_FLAGS="-O1 -g1"] [GNP_FUZZ_BUILD=DIR] [GNP_FUZZ_SEED=N] scripts/fuzz.sh [SECONDS]
 # GNP_FUZZ_BUILD names a build tree already configured with -DGNP_BUILD_FUZZ=ON (scripts/test.sh
 # passes its address,undefined build); without it the script configures build/fuzz.
 set -euo pipefail
@@ -85,8 +85,12 @@ run() {  # target, part (0: whole; 1, 2: halves), seconds
     # shellcheck disable=SC2046
     cp $(seeds "$t") "$seed_dir"/
   fi
-  "$build/fuzz/${t}_fuzz" "$corpus" "$seed_dir" -max_total_time="$secs" -timeout=60 \
-    -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$t/" >"$log" 2>&1 &
+  # GNP_FUZZ_SEED fixes libFuzzer's random seed (the second half of a split target takes the
+  # next one); unset, every process draws its own.
+  local seed_flag=()
+  [[ -n ${GNP_FUZZ_SEED:-} ]] && seed_flag=(-seed=$((GNP_FUZZ_SEED + (part == 2 ? 1 : 0))))
+  "$build/fuzz/${t}_fuzz" "$corpus" "$seed_dir" "${seed_flag[@]}" -max_total_time="$secs" \
+    -timeout=60 -print_final_stats=1 -artifact_prefix="$build/fuzz/artifacts/$t/" >"$log" 2>&1 &
   pid_of[$!]="$t $part $log"
   started[$!]=$SECONDS
 }

@@ -73,8 +73,10 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 GNP_TEST_PROFILE=sanitize \
 stage "fuzz"
 # The libFuzzer targets of the address,undefined build: their kept regression inputs, then 20 s
 # of fuzzing each (docs/fuzzing.md). At -O1 that is 3 to 8 times the executions the 30 s of the
-# -O0 build of scripts/fuzz.sh used to run, and keeps the command under 15 minutes.
-GNP_FUZZ_BUILD=build/asan scripts/fuzz.sh 20
+# -O0 build of scripts/fuzz.sh used to run, and keeps the command under 15 minutes. The seed is
+# fixed, so that this stage explores the same inputs on every run of the same code and a red run
+# can be repeated; fuzzing by hand (docs/fuzzing.md) draws new seeds.
+GNP_FUZZ_BUILD=build/asan GNP_FUZZ_SEED=1 scripts/fuzz.sh 20
 
 stage "done"
 echo "== all test builds passed ($(date +%T)); wall time per stage:"
