@@ -37,11 +37,8 @@ rl::fuzzy_q_learning make_learner(const rl_controller_params& p,
 }  // namespace
 
 fuzzy_rl_controller::fuzzy_rl_controller(const rl_controller_params& p, consequents kind)
-    : m_partition(*p.partition),
-      m_actions(p.actions),
+    : learning_controller(p),
       m_fql(make_learner(p, kind)),
-      m_mode(p.mode),
-      m_speed_mps(p.speed_mps),
       m_firing(p.partition->rules(), 0.0),
       m_next_firing(p.partition->rules(), 0.0) {
   m_active.reserve(p.partition->rules());
@@ -50,18 +47,12 @@ fuzzy_rl_controller::fuzzy_rl_controller(const rl_controller_params& p, conseque
     m_speed.emplace(p.partition->rules(), p.actions->speed_mps, p.learner);
 }
 
-void fuzzy_rl_controller::reset(const sim::episode_context& ctx) {
-  m_rng = gnp::rng::stream(ctx.seed, {ctx.episode_index, gnp::tag("controller")});
-  m_cached = false;
+void fuzzy_rl_controller::encode_current(const sim::observation& obs) {
+  m_partition.firing(obs, m_firing);
+  m_active.assign(m_partition.active().begin(), m_partition.active().end());
 }
 
-sim::command fuzzy_rl_controller::act(const sim::observation& obs) {
-  if (!m_cached || obs.step != m_cached_step) {
-    m_partition.firing(obs, m_firing);
-    m_active.assign(m_partition.active().begin(), m_partition.active().end());
-  }
-  m_cached = false;
-  const bool explore = m_mode == rl_mode::learning;
+sim::command fuzzy_rl_controller::choose(bool explore) {
   const auto u =
       explore ? m_fql.select(m_firing, m_active, m_rng) : m_fql.greedy(m_firing, m_active, m_rng);
   if (m_speed) {
@@ -72,12 +63,10 @@ sim::command fuzzy_rl_controller::act(const sim::observation& obs) {
   return sim::command::steer(u.size() > 1 ? u[1] : m_speed_mps, u[0]);
 }
 
-void fuzzy_rl_controller::learn(const sim::observation& next, double reward) {
-  if (m_mode != rl_mode::learning) return;
+void fuzzy_rl_controller::update(const sim::observation& next, double reward, bool terminal) {
   m_partition.firing(next, m_next_firing);
   m_next_active.assign(m_partition.active().begin(), m_partition.active().end());
-  const sim::step_events& ev = next.events;
-  if (ev.episode_end && ev.ball_reached && !ev.ball_respawned) {
+  if (terminal) {
     m_fql.update_terminal(reward);
     if (m_speed) m_speed->update_terminal(reward);
   } else {
@@ -86,8 +75,6 @@ void fuzzy_rl_controller::learn(const sim::observation& next, double reward) {
   }
   std::swap(m_firing, m_next_firing);
   std::swap(m_active, m_next_active);
-  m_cached = true;
-  m_cached_step = next.step;
 }
 
 std::string fuzzy_rl_controller::describe_last_action() const {
@@ -116,9 +103,7 @@ std::string fuzzy_rl_controller::describe_last_action() const {
          std::to_string(firing) + (firing == 1 ? " rule fires" : " rules fire");
 }
 
-void fuzzy_rl_controller::end_episode(const sim::observation&) {
-  m_cached = false;
-  if (m_mode != rl_mode::learning) return;
+void fuzzy_rl_controller::end_learning_episode() {
   m_fql.end_episode();
   if (m_speed) m_speed->end_episode();
 }

@@ -21,10 +21,8 @@
 //               joint speed levels learn poorly: docs/controllers.md).
 //
 // In learning mode `learn(next, r)` performs the fuzzy Q-learning update with the strengths of
-// `next`, which are kept for the next `act` (so each observation is fuzzified once). A step is
-// terminal only when the episode ends on a reach (on_reach = end); a time limit is not.
-// Exploration and greedy ties draw from gnp::rng::stream(seed, {episode_index,
-// tag("controller")}), set by reset().
+// `next`, which are kept for the next `act` (so each observation is fuzzified once); terminal
+// steps and randomness as in learning_controller.hpp.
 //
 // Registered ids (parameters in rl_controller_params.hpp), differing in their partition file:
 //   fuzzy-rl        configs/fuzzy/rl-pursuit.fll   ball pursuit: angle to the ball (7 terms)
@@ -36,21 +34,18 @@
 // {"params": learner_params, "table": fuzzy_q_table}; with per-output consequents
 // {"steering": <that of the steering learner>, "speed": <that of the speed learner>}.
 
-#include <cstdint>
-#include <memory>
+#include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
-#include "control/action_set.hpp"
-#include "control/fuzzy_partition.hpp"
+#include "control/learning_controller.hpp"
 #include "control/rl_controller_params.hpp"
-#include "core/rng.hpp"
 #include "rl/fuzzy_q_learning.hpp"
-#include "sim/controller.hpp"
 
 namespace gnp::control {
 
-class fuzzy_rl_controller final : public sim::controller {
+class fuzzy_rl_controller final : public learning_controller<fuzzy_rl_controller> {
  public:
   enum class consequents { joint, per_output };
 
@@ -59,14 +54,6 @@ class fuzzy_rl_controller final : public sim::controller {
   explicit fuzzy_rl_controller(const rl_controller_params& p,
                                consequents kind = consequents::joint);
 
-  void reset(const sim::episode_context& ctx) override;
-  sim::command act(const sim::observation& obs) override;
-  bool learns() const override { return m_mode == rl_mode::learning; }
-  void learn(const sim::observation& next, double reward) override;
-  void end_episode(const sim::observation& last) override;
-  sim::controller_ptr clone() const override {
-    return std::make_unique<fuzzy_rl_controller>(*this);
-  }
   nlohmann::json to_json() const override;
   /// Throws `gnp::input_error` at `state.…` for a table of another shape; unchanged on error.
   void from_json(const nlohmann::json& state) override;
@@ -74,31 +61,26 @@ class fuzzy_rl_controller final : public sim::controller {
   /// is PS (phi 0.73) chose steering PL1; 2 rules fire`; empty before any `act`.
   std::string describe_last_action() const override;
 
-  rl_mode mode() const noexcept { return m_mode; }
-  void set_mode(rl_mode m) noexcept { m_mode = m; }
   /// The learner of the joint actions, or of the steering consequents with per-output ones.
   const rl::fuzzy_q_learning& learner() const noexcept { return m_fql; }
   /// The learner of the speed consequents; null unless per-output.
   const rl::fuzzy_q_learning* speed_learner() const noexcept {
     return m_speed ? &*m_speed : nullptr;
   }
-  const fuzzy_partition& partition() const noexcept { return m_partition; }
-  const action_set& actions() const noexcept { return *m_actions; }
 
  private:
-  fuzzy_partition m_partition;
-  std::shared_ptr<const action_set> m_actions;
+  friend class learning_controller<fuzzy_rl_controller>;
+  void encode_current(const sim::observation& obs);
+  sim::command choose(bool explore);
+  void update(const sim::observation& next, double reward, bool terminal);
+  void end_learning_episode();
+
   rl::fuzzy_q_learning m_fql;
   std::optional<rl::fuzzy_q_learning> m_speed;
-  gnp::rng m_rng;
-  rl_mode m_mode;
-  double m_speed_mps;
   std::vector<double> m_firing;
   std::vector<double> m_next_firing;
   std::vector<std::size_t> m_active;  ///< the rules of m_firing that fire, ascending
   std::vector<std::size_t> m_next_active;
-  bool m_cached = false;  ///< m_firing already holds the strengths of observation m_cached_step
-  std::uint64_t m_cached_step = 0;
 };
 
 }  // namespace gnp::control

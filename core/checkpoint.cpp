@@ -190,7 +190,8 @@ void cut_stats_csv(const std::filesystem::path& file, std::uint64_t bytes, std::
 }
 
 nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
-                                        const std::string& expected_config_hash) {
+                                        const std::string& expected_config_hash,
+                                        const std::string& also_accepted) {
   nlohmann::json doc;
   std::string bytes;
   const std::string format = file.extension() == ".cbor" ? "cbor" : "json";
@@ -218,7 +219,8 @@ nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
                           (doc.contains("version") ? doc.at("version").dump() : "nothing"));
   if (!doc.contains("config_sha256") || !doc.at("config_sha256").is_string())
     throw corrupt_checkpoint("config_sha256: missing");
-  if (doc.at("config_sha256").get<std::string>() != expected_config_hash)
+  const std::string& written = doc.at("config_sha256").get_ref<const std::string&>();
+  if (written != expected_config_hash && (also_accepted.empty() || written != also_accepted))
     throw input_error(where + ": config_sha256",
                       "the checkpoint was written with a different config (" +
                           doc.at("config_sha256").get<std::string>().substr(0, 12) +

@@ -109,11 +109,12 @@ void write_checkpoint_files(const std::filesystem::path& dir,
 void write_checkpoint_document(const std::filesystem::path& dir, std::uint64_t generation,
                                const nlohmann::json& doc, const checkpoint_policy& policy);
 
-/// Parses a checkpoint file and checks its format name, version and config hash.
-/// Throws corrupt_checkpoint (unreadable, truncated, malformed) or input_error (wrong format or
-/// version, config mismatch).
+/// Parses a checkpoint file and checks its format name, version and config hash (equal to
+/// `expected_config_hash` or, when not empty, to `also_accepted`). Throws corrupt_checkpoint
+/// (unreadable, truncated, malformed) or input_error (wrong format or version, config mismatch).
 nlohmann::json read_checkpoint_document(const std::filesystem::path& file,
-                                        const std::string& expected_config_hash);
+                                        const std::string& expected_config_hash,
+                                        const std::string& also_accepted = {});
 
 /// Cuts a run's stats.csv back to the `bytes` that the checkpoint of `generation` recorded (the
 /// rows of later generations go) and checks that it ends with `last_row`. Throws input_error

@@ -25,9 +25,17 @@ class basic_experiment_kind final : public experiment_kind {
   nlohmann::json resolve(const nlohmann::json& config) const override {
     nlohmann::json out = resolve_common_fields(config);
     const plugin_ref genome = parse_plugin_ref(out.at("genome"), "genome");
-    out["genome"] = {
-        {"id", genome.id},
-        {"params", G::space_type::param_schema().resolve(genome.params, "genome.params")}};
+    nlohmann::json params = genome.params;
+    // A space may read an earlier form of its parameters (gnp_space::upgrade_params).
+    if constexpr (requires { G::space_type::upgrade_params(params); }) {
+      try {
+        params = G::space_type::upgrade_params(params);
+      } catch (const input_error& e) {
+        throw e.nested("genome.params");
+      }
+    }
+    out["genome"] = {{"id", genome.id},
+                     {"params", G::space_type::param_schema().resolve(params, "genome.params")}};
     // Building the space checks relations between its parameters (lower < upper, ...).
     const auto space = make_space(out.at("genome").at("params"));
     out["problem"] = problem_registry<G>().resolve(out.at("problem"), "problem");

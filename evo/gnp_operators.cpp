@@ -47,7 +47,7 @@ void change_function(const gnp_space& space, gnp_genome& g, std::uint32_t i, std
   sub_node& sub = g.nodes[i].subs[s];
   const library_entry& e = space.library()[entry];
   sub.function = e.name;
-  sub.q = space.rl().q_init;
+  sub.q = space.rl().learner.initial_q;
   const auto old = sub.connections.size();
   sub.connections.resize(static_cast<std::size_t>(e.branches));
   for (std::size_t k = old; k < sub.connections.size(); ++k)

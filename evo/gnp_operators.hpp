@@ -7,10 +7,11 @@
 //   mutation   gnp_mutation       per gene: each connection is redirected to a random node with
 //                                 probability `connection_rate`, each sub-node's function is
 //                                 replaced by another of the same node type with probability
-//                                 `function_rate` (its Q-value reset to q_init, its connections
-//                                 kept where the branch count allows and drawn anew otherwise),
-//                                 and each used param gene moves by N(0, param_sd) (clamped to
-//                                 [0, 1]) with probability `param_rate` (Pm, defaults 0.01)
+//                                 `function_rate` (its Q-value reset to learner.initial_q, its
+//                                 connections kept where the branch count allows and drawn anew
+//                                 otherwise), and each used param gene moves by N(0, param_sd)
+//                                 (clamped to [0, 1]) with probability `param_rate` (Pm, defaults
+//                                 0.01)
 //              connection_mutation  only the connection part (rate Pm)
 //              function_mutation    only the function and param parts (rate Pm)
 //   moves      single_connection  redirects one uniformly chosen connection to another node
@@ -78,8 +79,8 @@ class single_gene_move final : public mutation<gnp_genome> {
   double m_param_sd;
 };
 
-/// Gives sub-node `s` of node `i` the library entry `entry` (same type): Q reset to q_init,
-/// connections kept up to the new branch count, new ones drawn from `r`.
+/// Gives sub-node `s` of node `i` the library entry `entry` (same type): Q reset to
+/// learner.initial_q, connections kept up to the new branch count, new ones drawn from `r`.
 void change_function(const gnp_space& space, gnp_genome& g, std::uint32_t i, std::size_t s,
                      std::uint32_t entry, rng& r);
 

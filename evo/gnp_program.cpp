@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "core/error.hpp"
 
@@ -44,8 +45,11 @@ gnp_program::gnp_program(const gnp_space& space, const gnp_genome& g, const rl_o
       m_q.push_back(sub.q);
     }
   }
-  m_traces.assign(m_q.size(), 0.0);
-  m_traced.reserve(m_q.size());
+  m_td = rl::td_update(m_q.size(), m_rl.learner,
+                       m_rl.learner.lambda > 0.0 ? rl::trace_rule::decaying : rl::trace_rule::none);
+  const rl::policy& pi = m_rl.learner.policy;
+  m_greedy = pi.kind() == rl::policy_kind::epsilon_greedy &&
+             pi.schedule().kind() == rl::schedule_kind::constant && pi.parameter() == 0.0;
   m_node_visits.assign(m_nodes.size(), 0);
   m_sub_visits.assign(m_subs.size(), 0);
   m_current = m_connections[m_subs[0].first_connection];
@@ -61,8 +65,8 @@ gnp_program::gnp_program(const gnp_program& o)
       m_thresholds(o.m_thresholds),
       m_half_widths(o.m_half_widths),
       m_q(o.m_q),
-      m_traces(o.m_traces),
-      m_traced(o.m_traced),
+      m_td(o.m_td),
+      m_greedy(o.m_greedy),
       m_node_visits(o.m_node_visits),
       m_sub_visits(o.m_sub_visits),
       m_guard_trips(o.m_guard_trips),
@@ -72,7 +76,6 @@ gnp_program::gnp_program(const gnp_program& o)
       m_prev_sub(o.m_prev_sub),
       m_pending_reward(o.m_pending_reward),
       m_command(o.m_command) {
-  m_traced.reserve(m_q.size());
   for (const auto& f : o.m_functions)
     m_functions.push_back(f->clone());
   m_learning_functions = o.m_learning_functions;
@@ -83,9 +86,7 @@ void gnp_program::reset(const sim::episode_context& ctx) {
   m_current = m_connections[m_subs[0].first_connection];
   m_prev_sub = npos;
   m_pending_reward = 0.0;
-  for (const std::uint32_t s : m_traced)
-    m_traces[s] = 0.0;
-  m_traced.clear();
+  m_td.clear();
   m_command = sim::command::stop();
   ++m_node_visits[0];
   ++m_sub_visits[0];
@@ -103,18 +104,17 @@ void gnp_program::learn(const sim::observation& next, double reward) {
 }
 
 void gnp_program::end_episode(const sim::observation& last) {
+  if (m_rl.learning) m_rl.learner.policy.end_episode();
   for (auto& f : m_functions)
     f->end_episode(last);
 }
 
 std::uint32_t gnp_program::choose(const c_node& n) noexcept {
   if (n.sub_count == 1) return n.first_sub;
-  if (m_rl.epsilon > 0.0 && m_rng.uniform() < m_rl.epsilon)
-    return n.first_sub + static_cast<std::uint32_t>(m_rng.below(n.sub_count));
-  std::uint32_t best = n.first_sub;
-  for (std::uint32_t s = n.first_sub + 1; s < n.first_sub + n.sub_count; ++s)
-    if (m_q[s] > m_q[best]) best = s;
-  return best;
+  const std::span<const double> q(m_q.data() + n.first_sub, n.sub_count);
+  const std::size_t a =
+      m_greedy ? rl::greedy_action(q, m_rng) : m_rl.learner.policy.select(q, m_rng);
+  return n.first_sub + static_cast<std::uint32_t>(a);
 }
 
 std::uint32_t gnp_program::branch(const c_sub& s, const sim::observation& obs) noexcept {
@@ -136,28 +136,7 @@ std::uint32_t gnp_program::branch(const c_sub& s, const sim::observation& obs) n
 }
 
 void gnp_program::sarsa(std::uint32_t next_sub) noexcept {
-  if (m_prev_sub != npos) {
-    const std::uint32_t a = m_prev_sub;
-    const double delta = m_pending_reward + m_rl.gamma * m_q[next_sub] - m_q[a];
-    if (m_rl.lambda <= 0.0) {
-      m_q[a] += m_rl.alpha * delta;
-    } else {
-      if (m_traces[a] == 0.0) m_traced.push_back(a);
-      m_traces[a] = m_rl.replacing_traces ? 1.0 : m_traces[a] + 1.0;
-      const double decay = m_rl.gamma * m_rl.lambda;
-      std::size_t keep = 0;
-      for (std::size_t k = 0; k < m_traced.size(); ++k) {
-        const std::uint32_t s = m_traced[k];
-        m_q[s] += m_rl.alpha * delta * m_traces[s];
-        m_traces[s] *= decay;
-        if (m_traces[s] < 1e-6)
-          m_traces[s] = 0.0;
-        else
-          m_traced[keep++] = s;
-      }
-      m_traced.resize(keep);
-    }
-  }
+  if (m_prev_sub != npos) m_td.step(m_q, m_prev_sub, m_pending_reward, m_q[next_sub], m_rl.learner);
   m_prev_sub = next_sub;
   m_pending_reward = 0.0;
 }

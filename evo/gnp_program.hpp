@@ -12,18 +12,19 @@
 // zero-cost judgments; `guard_trips()` counts how often it ended a step). `reset` starts every
 // episode at the start node's successor with the command `stop`.
 //
-// GNP-RL. Every visit to a node with several sub-nodes picks one epsilon-greedily: with
-// probability epsilon a uniform one, otherwise the one with the largest Q-value (ties: the
-// first). With learning on, Sarsa runs over the sequence of executed sub-nodes: when sub-node
-// a' of the next node is picked after a of the previous one,
+// GNP-RL. Every visit to a node with several sub-nodes picks one by the learner's policy
+// (rl/policy.hpp: epsilon-greedy by default, ties broken by a seeded draw, never by index
+// order); a program whose policy is greedy (epsilon-greedy with a constant 0, as in the tests)
+// picks rl::greedy_action and draws only on ties. With learning on, Sarsa runs over the
+// sequence of executed sub-nodes through rl::td_update (rl/td_control.hpp): when sub-node a' of
+// the next node is picked after a of the previous one,
 //     delta = r + gamma Q(a') - Q(a),   Q(a) += alpha delta,
 // where r is the sum of the rewards the episode runner gave (`learn`) since a was picked (zero
-// between the judgments of one step). With lambda > 0 this is Sarsa(lambda) with accumulating
-// (or replacing) eligibility traces e: e(a) += 1 (or = 1), Q += alpha delta e for every traced
-// sub-node, then e *= gamma lambda (traces below 1e-6 are dropped). The time limit of an
-// episode is not a terminal state: the reward after the last pick is not used. Q-values persist
-// across the episodes the executor runs; `write_back` copies them into a genome, so they are
-// stored, inherited and learned further by the offspring.
+// between the judgments of one step). With lambda > 0 this is Sarsa(lambda) with the learner's
+// accumulating or replacing traces and trace cut-off (rl/eligibility_traces.hpp). The time limit
+// of an episode is not a terminal state: the reward after the last pick is not used. Q-values
+// persist across the episodes the executor runs; `write_back` copies them into a genome, so they
+// are stored, inherited and learned further by the offspring.
 //
 // Fuzzy judgments (option). Near each threshold t of a judgment, inside [t - h, t + h] with
 // h = fuzzy_width / 2 times the smaller gap to a neighbouring threshold, the memberships of the
@@ -43,6 +44,7 @@
 
 #include "core/rng.hpp"
 #include "evo/gnp_space.hpp"
+#include "rl/td_control.hpp"
 #include "sim/controller.hpp"
 
 namespace gnp::evo {
@@ -130,8 +132,8 @@ class gnp_program final : public sim::controller {
   std::vector<double> m_thresholds;
   std::vector<double> m_half_widths;
   std::vector<double> m_q;
-  std::vector<double> m_traces;
-  std::vector<std::uint32_t> m_traced;  ///< sub-nodes with a nonzero trace
+  rl::td_update m_td;
+  bool m_greedy = false;  ///< the policy is greedy: no draw but on ties
   std::vector<std::uint64_t> m_node_visits;
   std::vector<std::uint64_t> m_sub_visits;
   std::uint64_t m_guard_trips = 0;

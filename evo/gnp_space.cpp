@@ -1,6 +1,8 @@
 #include "evo/gnp_space.hpp"
 
 #include <set>
+#include <string>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -33,14 +35,9 @@ const schema& gnp_space::param_schema() {
     t.integer("max_nodes_per_step", ex.max_nodes_per_step, 1, 1000000,
               "guard: most nodes executed in one control step");
     t.boolean("learning", rl.learning, "GNP-RL: update Q-values online (Sarsa)");
-    t.number("epsilon", rl.epsilon, 0.0, 1.0, "GNP-RL: probability of a random sub-node");
-    t.number("alpha", rl.alpha, 0.0, 1.0, "GNP-RL: Sarsa step size");
-    t.number("gamma", rl.gamma, 0.0, 1.0, "GNP-RL: discount per node transition");
-    t.number("lambda", rl.lambda, 0.0, 1.0, "GNP-RL: eligibility trace decay; 0: Sarsa(0)");
-    t.boolean("replacing_traces", rl.replacing_traces,
-              "GNP-RL: replacing instead of accumulating traces");
-    t.number("q_init", rl.q_init, std::nullopt, std::nullopt,
-             "GNP-RL: Q-value of a new or mutated sub-node");
+    t.any("learner", nlohmann::json::object(),
+          "GNP-RL learner: alpha, gamma, lambda, traces, trace_cutoff, initial_q, policy "
+          "(rl/learner_params.hpp)");
     t.boolean("fuzzy_judgments", ex.fuzzy_judgments,
               "draw judgment branches with probability proportional to membership");
     t.number("fuzzy_width", ex.fuzzy_width, 0.0, 1.0,
@@ -50,8 +47,58 @@ const schema& gnp_space::param_schema() {
   return s;
 }
 
+// GNP-RL's parameters were top-level keys of their own names (epsilon, alpha, gamma, lambda,
+// replacing_traces, q_init) before they became the learning controllers' `learner` object. Runs
+// and checkpoints written then hold them in their resolved configs, so they are read as the
+// learner they mean; a config may not give both forms.
+nlohmann::json gnp_space::upgrade_params(const nlohmann::json& params) {
+  static const char* const flat[] = {"epsilon", "alpha",  "gamma",
+                                     "lambda",  "q_init", "replacing_traces"};
+  if (!params.is_object()) return params;
+  bool any = false;
+  for (const char* key : flat)
+    any = any || params.contains(key);
+  if (!any) return params;
+  if (params.contains("learner"))
+    for (const char* key : flat)
+      if (params.contains(key))
+        throw input_error(key, "is the earlier form of learner." +
+                                   std::string(key == std::string("q_init") ? "initial_q"
+                                               : key == std::string("replacing_traces") ? "traces"
+                                               : key == std::string("epsilon")          ? "policy"
+                                                                                        : key) +
+                                   "; give learner only");
+  nlohmann::json out = params;
+  nlohmann::json learner = nlohmann::json::object();
+  auto take = [&](const char* key, const char* as) {
+    if (!out.contains(key)) return;
+    learner[as] = out.at(key);
+    out.erase(key);
+  };
+  take("alpha", "alpha");
+  take("gamma", "gamma");
+  take("lambda", "lambda");
+  take("q_init", "initial_q");
+  if (out.contains("replacing_traces")) {
+    const nlohmann::json& r = out.at("replacing_traces");
+    if (!r.is_boolean()) throw input_error("replacing_traces", "must be a boolean");
+    learner["traces"] = r.get<bool>() ? "replacing" : "accumulating";
+    out.erase("replacing_traces");
+  }
+  if (out.contains("epsilon")) {
+    const nlohmann::json& e = out.at("epsilon");
+    if (!e.is_number() || !(e.get<double>() >= 0.0 && e.get<double>() <= 1.0))
+      throw input_error("epsilon", "must be a number in [0, 1]");
+    learner["policy"] = {{"kind", "epsilon_greedy"},
+                         {"schedule", {{"kind", "constant"}, {"start", e}}}};
+    out.erase("epsilon");
+  }
+  out["learner"] = std::move(learner);
+  return out;
+}
+
 gnp_space::gnp_space(const nlohmann::json& params) {
-  const nlohmann::json p = param_schema().resolve(params, "");
+  const nlohmann::json p = param_schema().resolve(upgrade_params(params), "");
   const auto per_function = static_cast<std::size_t>(p.at("nodes_per_function").get<long long>());
   m_sub_nodes = static_cast<std::size_t>(p.at("sub_nodes").get<long long>());
   m_exec.judgment_time = static_cast<std::uint32_t>(p.at("judgment_time").get<long long>());
@@ -62,12 +109,7 @@ gnp_space::gnp_space(const nlohmann::json& params) {
   m_exec.fuzzy_judgments = p.at("fuzzy_judgments").get<bool>();
   m_exec.fuzzy_width = p.at("fuzzy_width").get<double>();
   m_rl.learning = p.at("learning").get<bool>();
-  m_rl.epsilon = p.at("epsilon").get<double>();
-  m_rl.alpha = p.at("alpha").get<double>();
-  m_rl.gamma = p.at("gamma").get<double>();
-  m_rl.lambda = p.at("lambda").get<double>();
-  m_rl.replacing_traces = p.at("replacing_traces").get<bool>();
-  m_rl.q_init = p.at("q_init").get<double>();
+  m_rl.learner = rl::learner_params::parse(p.at("learner"), "learner");
 
   const nlohmann::json& lib = p.at("library");
   std::set<std::string> names;
@@ -148,7 +190,7 @@ sub_node gnp_space::random_sub(std::uint32_t entry, std::uint32_t from, rng& r) 
   sub_node s;
   s.function = e.name;
   s.param = r.uniform();
-  s.q = m_rl.q_init;
+  s.q = m_rl.learner.initial_q;
   s.connections.resize(static_cast<std::size_t>(e.branches));
   for (auto& c : s.connections)
     c = random_connection(from, r);

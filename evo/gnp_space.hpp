@@ -13,9 +13,12 @@
 //   judgment_time, processing_time   time delay of each node type, time units (1, 5)
 //   step_budget         time units one control step may spend (5)
 //   max_nodes_per_step  guard against endless loops of zero-cost judgments (64)
-//   learning, epsilon, alpha, gamma, lambda, replacing_traces, q_init
-//                       GNP-RL: online Sarsa on/off, exploration rate, step size, discount,
-//                       trace decay (0: one-step Sarsa), trace kind, initial Q-value
+//   learning            GNP-RL: online Sarsa on/off (false)
+//   learner             GNP-RL: rl::learner_params JSON (rl/learner_params.hpp), as the
+//                       learning controllers take it: alpha, gamma, lambda (0: one-step Sarsa,
+//                       else Sarsa(lambda)), traces, trace_cutoff, initial_q (the Q-value of a
+//                       new or mutated sub-node) and the sub-node choice's policy (default
+//                       epsilon-greedy, epsilon 0.1)
 //   fuzzy_judgments, fuzzy_width
 //                       draw judgment branches by membership near thresholds, and the width of
 //                       the membership ramps as a fraction of the gap between thresholds
@@ -33,6 +36,7 @@
 #include "core/schema.hpp"
 #include "evo/gnp_genome.hpp"
 #include "evo/node_function.hpp"
+#include "rl/learner_params.hpp"
 
 namespace gnp::evo {
 
@@ -47,15 +51,21 @@ struct library_entry {
   std::shared_ptr<const node_function> prototype;
 };
 
-/// GNP-RL settings (see gnp_program.hpp for the update).
+/// GNP-RL settings (see gnp_program.hpp for the update): whether the Q-values learn, and the
+/// learner's parameters (gamma discounts per node transition).
 struct rl_options {
   bool learning = false;
-  double epsilon = 0.1;  ///< probability of a uniformly random sub-node
-  double alpha = 0.1;    ///< step size
-  double gamma = 0.9;    ///< discount per node transition
-  double lambda = 0.0;   ///< eligibility trace decay; 0: one-step Sarsa
-  bool replacing_traces = false;
-  double q_init = 0.0;
+  rl::learner_params learner;
+
+  /// Sub-nodes chosen epsilon-greedily with a constant `epsilon` from now on.
+  void set_epsilon(double epsilon) { learner.policy = rl::policy::epsilon_greedy(epsilon); }
+  /// The same options learning nothing and choosing greedily (tests and replays).
+  rl_options frozen() const {
+    rl_options o = *this;
+    o.learning = false;
+    o.set_epsilon(0.0);
+    return o;
+  }
 };
 
 /// Execution settings (see gnp_program.hpp).
@@ -74,6 +84,10 @@ class gnp_space {
   explicit gnp_space(const nlohmann::json& params);
 
   static const schema& param_schema();
+  /// `params` with the flat GNP-RL keys of earlier versions (epsilon, alpha, gamma, lambda,
+  /// replacing_traces, q_init), which the resolved configs of their runs and checkpoints hold,
+  /// turned into the `learner` object they mean; throws input_error when both forms are given.
+  static nlohmann::json upgrade_params(const nlohmann::json& params);
   /// The default node library (every soccer node but the controller node).
   static nlohmann::json default_library();
 
@@ -108,7 +122,7 @@ class gnp_space {
   /// A connection target for node `from`: uniform over [1, size) without `from`.
   std::uint32_t random_connection(std::uint32_t from, rng& r) const noexcept;
   /// A fresh sub-node of library entry `entry` for node `from` (random param and connections,
-  /// Q = q_init).
+  /// Q = learner.initial_q).
   sub_node random_sub(std::uint32_t entry, std::uint32_t from, rng& r) const;
 
  private:

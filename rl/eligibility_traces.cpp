@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -25,6 +26,20 @@ eligibility_traces::eligibility_traces(std::size_t size, trace_kind kind, double
   if (size > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("eligibility_traces: table too large");
   m_active.reserve(size);
+}
+
+eligibility_traces::eligibility_traces(const eligibility_traces& other)
+    : m_e(other.m_e), m_live(other.m_live), m_kind(other.m_kind), m_cutoff(other.m_cutoff) {
+  m_active.reserve(m_e.size());
+  m_active.assign(other.m_active.begin(), other.m_active.end());
+}
+
+eligibility_traces& eligibility_traces::operator=(const eligibility_traces& other) {
+  if (this != &other) {
+    eligibility_traces copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
 }
 
 void eligibility_traces::apply(std::span<double> values, double step, double decay) noexcept {

@@ -34,6 +34,13 @@ class eligibility_traces {
   /// Throws std::invalid_argument for a negative or non-finite cutoff.
   explicit eligibility_traces(std::size_t size, trace_kind kind = trace_kind::accumulating,
                               double cutoff = 1e-12);
+  /// A copy reserves the full capacity too, so that copies (clones of a learning controller or
+  /// program) do not allocate when they learn.
+  eligibility_traces(const eligibility_traces& other);
+  eligibility_traces& operator=(const eligibility_traces& other);
+  eligibility_traces(eligibility_traces&&) noexcept = default;
+  eligibility_traces& operator=(eligibility_traces&&) noexcept = default;
+  ~eligibility_traces() = default;
 
   void visit(std::size_t i, double w = 1.0) noexcept {
     if (!m_live[i]) {

@@ -23,7 +23,8 @@ namespace {
 constexpr const char* k_fallback_config = R"({
   "seed": 1, "population_size": 300,
   "genome": {"id": "gnp", "params": {"nodes_per_function": 3, "sub_nodes": 2, "learning": true,
-             "epsilon": 0.1, "alpha": 0.1, "gamma": 0.9}},
+             "learner": {"alpha": 0.1, "gamma": 0.9, "policy": {"kind": "epsilon_greedy",
+             "schedule": {"kind": "constant", "start": 0.1}}}}},
   "problem": {"id": "soccer", "params": {"scenario": "random", "episodes": 4,
               "episode": {"steps": 900}, "fitness": "ball_pursuit", "reward": "pursuit_reward"}},
   "pipeline": [{"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},

@@ -25,11 +25,20 @@ void prepare_run_directory(const fs::path& dir) {
 bool use_newest_checkpoint(const fs::path& run_dir, const std::string& config_hash, bool set_aside,
                            std::ostream* warnings,
                            const std::function<void(const nlohmann::json&, const fs::path&)>& use) {
+  // The run's config.json is the resolved config its checkpoints were hashed from. A later gnp
+  // may resolve it to another form (a parameter read in a newer shape, gnp_space::upgrade_params)
+  // and so to another hash; the checkpoints still belong to the config.json beside them.
+  std::string stored_hash;
+  try {
+    stored_hash = config_identity_hash(read_json_file(run_dir / "config.json"));
+  } catch (const std::exception&) {
+    stored_hash.clear();
+  }
   const auto candidates = list_checkpoints(run_dir / "checkpoints");
   for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
     const fs::path& file = it->second;
     try {
-      use(read_checkpoint_document(file, config_hash), file);
+      use(read_checkpoint_document(file, config_hash, stored_hash), file);
       return true;
     } catch (const corrupt_checkpoint& e) {
       if (!set_aside) continue;

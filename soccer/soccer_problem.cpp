@@ -59,7 +59,7 @@ soccer_problem::soccer_problem(const nlohmann::json& params, const evo::gnp_spac
   if (!p.at("reward").is_null()) m_reward = reward_registry().create(p.at("reward"), "reward");
   m_rl = space.rl();
   if (!p.at("learning").is_null()) m_rl.learning = p.at("learning").get<bool>();
-  if (!p.at("epsilon").is_null()) m_rl.epsilon = p.at("epsilon").get<double>();
+  if (!p.at("epsilon").is_null()) m_rl.set_epsilon(p.at("epsilon").get<double>());
   m_objective_names = m_fitness->objective_names();
 }
 
@@ -74,7 +74,7 @@ soccer_run soccer_problem::run(evo::gnp_genome& genome, const eval_context& ctx,
                                const soccer_run_options& o) const {
   evo::rl_options rl = m_rl;
   if (o.learning) rl.learning = *o.learning;
-  if (o.epsilon) rl.epsilon = *o.epsilon;
+  if (o.epsilon) rl.set_epsilon(*o.epsilon);
   evo::gnp_program program(m_space, genome, rl);
   program.set_stream_key(ctx.stream(tag("soccer.program")).next());
   soccer_run out = run_episodes(program, ctx.shared_stream(tag("soccer.episodes")).next(),

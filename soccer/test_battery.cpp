@@ -23,11 +23,7 @@ std::size_t test_episodes(const sim::scenario& scenario, std::optional<std::size
 std::unique_ptr<evo::gnp_program> test_program(const evo::gnp_space& space,
                                                const evo::gnp_genome& genome,
                                                const evo::rl_options& rl, bool online) {
-  evo::rl_options test_rl = rl;
-  if (!online) {
-    test_rl.learning = false;
-    test_rl.epsilon = 0.0;
-  }
+  const evo::rl_options test_rl = online ? rl : rl.frozen();
   auto program = std::make_unique<evo::gnp_program>(space, genome, test_rl);
   program->set_stream_key(tag("soccer.test.program"));
   return program;

@@ -71,11 +71,7 @@ source run_source(const std::string& run, long long rank, bool online) {
                                     std::to_string(rank));
   const evo::gnp_genome& genome =
       loaded.pop[loaded.order[static_cast<std::size_t>(rank) - 1]].genome;
-  evo::rl_options rl = x.soccer->rl();
-  if (!online) {
-    rl.learning = false;
-    rl.epsilon = 0.0;
-  }
+  const evo::rl_options rl = online ? x.soccer->rl() : x.soccer->rl().frozen();
   source s;
   s.spec = {{"run", run},
             {"rank", rank},

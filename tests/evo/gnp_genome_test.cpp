@@ -97,7 +97,7 @@ TEST(GnpGenome, StreamedTextEqualsTheDocument) {
 }
 
 TEST(GnpGenome, RandomGenomesRoundTripExactly) {
-  const gnp_space sp = space_from(R"({"sub_nodes": 3, "q_init": 0.1})");
+  const gnp_space sp = space_from(R"({"sub_nodes": 3, "learner": {"initial_q": 0.1}})");
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     rng r = rng::stream(seed, {tag("test")});
     gnp_genome g = sp.random(r);

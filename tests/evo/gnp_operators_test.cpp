@@ -60,7 +60,8 @@ std::uint64_t content_hash(const gnp_genome& g) {
 }
 
 const gnp_space& space() {
-  static const gnp_space s(nlohmann::json::parse(R"({"sub_nodes": 2, "q_init": 0.0})"));
+  static const gnp_space s(
+      nlohmann::json::parse(R"({"sub_nodes": 2, "learner": {"initial_q": 0.0}})"));
   return s;
 }
 

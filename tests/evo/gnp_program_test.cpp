@@ -163,7 +163,7 @@ const char* k_two = R"({"library": [{"id": "ball_distance", "count": 1},
 TEST(GnpProgram, GreedyChoiceFollowsTheQValues) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
-  rl.epsilon = 0.0;
+  rl.set_epsilon(0.0);
   gnp_program p(s, two_choices(), rl);
   p.reset({});
   for (int k = 0; k < 5; ++k)
@@ -175,10 +175,29 @@ TEST(GnpProgram, GreedyChoiceFollowsTheQValues) {
   EXPECT_EQ(stopper.act(ball_at(0.0)), sim::command::stop());
 }
 
+TEST(GnpProgram, GreedyTiesAreBrokenBySeededDrawsNotByOrder) {
+  gnp_space s(nlohmann::json::parse(k_two));
+  gnp_genome g = two_choices();
+  g.nodes[2].subs[1].q = g.nodes[2].subs[0].q;  // forward and stop tie
+  const rl_options rl = rl_options{}.frozen();
+  int stops = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    gnp_program p(s, g, rl);
+    p.reset({seed, 0});
+    stops += p.act(ball_at(0.0)) == sim::command::stop();
+  }
+  EXPECT_NEAR(stops / 400.0, 0.5, 0.08);
+  // The same seed gives the same choice.
+  gnp_program a(s, g, rl), b(s, g, rl);
+  a.reset({5, 0});
+  b.reset({5, 0});
+  EXPECT_EQ(a.act(ball_at(0.0)), b.act(ball_at(0.0)));
+}
+
 TEST(GnpProgram, EpsilonExploresUniformly) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
-  rl.epsilon = 0.5;
+  rl.set_epsilon(0.5);
   gnp_program p(s, two_choices(), rl);
   p.reset({7, 0});
   int stops = 0;
@@ -192,9 +211,9 @@ TEST(GnpProgram, SarsaUpdatesAlongTheExecutedSequence) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
   rl.learning = true;
-  rl.epsilon = 0.0;
-  rl.alpha = 0.5;
-  rl.gamma = 0.9;
+  rl.set_epsilon(0.0);
+  rl.learner.alpha = 0.5;
+  rl.learner.gamma = 0.9;
   gnp_program p(s, two_choices(), rl);
   EXPECT_TRUE(p.learns());
   p.reset({});
@@ -214,10 +233,10 @@ TEST(GnpProgram, SarsaLambdaSpreadsTheErrorBackwards) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
   rl.learning = true;
-  rl.epsilon = 0.0;
-  rl.alpha = 0.5;
-  rl.gamma = 1.0;
-  rl.lambda = 0.5;
+  rl.set_epsilon(0.0);
+  rl.learner.alpha = 0.5;
+  rl.learner.gamma = 1.0;
+  rl.learner.lambda = 0.5;
   gnp_genome g = two_choices();
   g.nodes[2].subs[0].q = 0.0;
   gnp_program p(s, g, rl);
@@ -263,7 +282,7 @@ TEST(GnpProgram, ClonesAreIndependentAndEqual) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
   rl.learning = true;
-  rl.epsilon = 0.3;
+  rl.set_epsilon(0.3);
   gnp_program p(s, two_choices(), rl);
   auto c = p.clone();
   p.reset({1, 2});
@@ -287,7 +306,7 @@ TEST(GnpProgram, RejectsAGenomeThatDoesNotFitTheLibrary) {
 
 TEST(GnpProgram, AControlledStepAllocatesNothing) {
   const gnp_space s(nlohmann::json::parse(R"({"sub_nodes": 3, "learning": true,
-                                              "lambda": 0.5, "fuzzy_judgments": true})"));
+                                              "learner": {"lambda": 0.5}, "fuzzy_judgments": true})"));
   rng r(9);
   gnp_program p(s, s.random(r));
   const auto world = sim::world_def{};
@@ -343,7 +362,7 @@ TEST(GnpProgram, TheNodeObserverSeesEveryExecutedNodeInOrder) {
 TEST(GnpProgram, TheNodeObserverGetsTheChosenSubNode) {
   gnp_space s(nlohmann::json::parse(k_two));
   rl_options rl;
-  rl.epsilon = 0.0;
+  rl.set_epsilon(0.0);
   gnp_genome g = two_choices();
   g.nodes[2].subs[1].q = 2.0;  // stop is now the greedy choice
   gnp_program p(s, g, rl);

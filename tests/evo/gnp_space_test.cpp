@@ -33,10 +33,22 @@ TEST(GnpSpace, DefaultsGiveTheSoccerLibrary) {
   EXPECT_FALSE(s.rl().learning);
 }
 
+TEST(GnpSpace, TheEarlierFlatGnpRlKeysReadAsTheLearnerTheyMean) {
+  // Runs and checkpoints of earlier versions hold these in their resolved configs.
+  const gnp_space old = space_from(R"({"sub_nodes": 2, "learning": true, "epsilon": 0.2,
+      "alpha": 0.3, "gamma": 0.8, "lambda": 0.5, "replacing_traces": true, "q_init": 0.25})");
+  const gnp_space now = space_from(R"({"sub_nodes": 2, "learning": true, "learner": {
+      "alpha": 0.3, "gamma": 0.8, "lambda": 0.5, "traces": "replacing", "initial_q": 0.25,
+      "policy": {"kind": "epsilon_greedy", "schedule": {"kind": "constant", "start": 0.2}}}})");
+  EXPECT_EQ(old.rl().learner, now.rl().learner);
+  EXPECT_TRUE(old.rl().learning);
+  EXPECT_EQ(old.rl().learner.policy.parameter(), 0.2);
+}
+
 TEST(GnpSpace, RandomGenomesAreValidAndFollowTheCounts) {
   const gnp_space s = space_from(R"({"library": [{"id": "ball_angle", "count": 2},
       "forward_fast", {"id": "controller", "name": "pursuer", "count": 1}],
-      "nodes_per_function": 4, "sub_nodes": 3, "q_init": 0.25})");
+      "nodes_per_function": 4, "sub_nodes": 3, "learner": {"initial_q": 0.25}})");
   EXPECT_EQ(s.node_count(), 1 + 2 + 4 + 1u);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     rng r(seed);
@@ -113,7 +125,13 @@ TEST(GnpSpace, RejectsBadParameters) {
   EXPECT_NE(error_of(R"({"library": [{"id": "stop", "count": -1}]})").find("library[0].count"),
             std::string::npos);
   EXPECT_NE(error_of(R"({"sub_nodes": 0})").find("sub_nodes"), std::string::npos);
-  EXPECT_NE(error_of(R"({"epsilon": 2})").find("epsilon"), std::string::npos);
+  EXPECT_NE(error_of(R"({"learner": {"alpha": 2}})").find("learner.alpha: must be in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"epsilon": 0.1, "learner": {}})")
+                .find("epsilon: is the earlier form of learner.policy; give learner only"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"epsilon": 2})").find("epsilon: must be a number in [0, 1]"),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"library": [{"id": "ball_angle", "params": {"thresholds": [3, 1]}},
                                      "stop"]})")
                 .find("library[0].params.thresholds[1]: thresholds must be strictly ascending"),

@@ -1,4 +1,4 @@
-#include "rl/expected_sarsa.hpp"
+#include "rl/td_control.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "rl/environments/cliff_walking.hpp"
-#include "rl/q_learning.hpp"
-#include "rl/sarsa.hpp"
 
 namespace gnp::rl {
 namespace {

@@ -1,10 +1,8 @@
-#include "rl/q_lambda.hpp"
+#include "rl/td_control.hpp"
 
 #include <gtest/gtest.h>
 
 #include "rl/environments/cliff_walking.hpp"
-#include "rl/q_learning.hpp"
-#include "rl/sarsa_lambda.hpp"
 
 namespace gnp::rl {
 namespace {
@@ -62,18 +60,6 @@ TEST(QLambda, ReplacingVersusAccumulatingOnRevisit) {
     // e(0,0) = 0.25 + 1 (accumulating) or 1 (replacing), then decayed by 0.5.
     EXPECT_EQ(l.traces()[0], kind == trace_kind::accumulating ? 0.625 : 0.5);
   }
-}
-
-TEST(QLambda, LambdaZeroIsQLearning) {
-  const cliff_walking cliff;
-  q_lambda a(cliff.states(), cliff.actions(), make_q_lambda(0.0));
-  q_learning b(cliff.states(), cliff.actions(), make_q_lambda(0.0));
-  rng ra(8), rb(8);
-  for (int e = 0; e < 100; ++e) {
-    (void)run_episode(cliff, a, ra, 100000);
-    (void)run_episode(cliff, b, rb, 100000);
-  }
-  EXPECT_EQ(a.q(), b.q());
 }
 
 // Q(lambda) learns the greedy policy's values, so like Q-learning it finds the 13-step edge

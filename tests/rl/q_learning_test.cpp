@@ -1,4 +1,4 @@
-#include "rl/q_learning.hpp"
+#include "rl/td_control.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,9 @@
-#include "rl/sarsa_lambda.hpp"
+#include "rl/td_control.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "rl/environments/cliff_walking.hpp"
 #include "rl/environments/windy_gridworld.hpp"
-#include "rl/sarsa.hpp"
 
 namespace gnp::rl {
 namespace {
@@ -39,19 +37,6 @@ TEST(SarsaLambda, AccumulatingAndReplacingTracesByHand) {
     EXPECT_EQ(l.q()(0, 1), 0.0);
     EXPECT_EQ(l.traces().live(), 0U);
   }
-}
-
-TEST(SarsaLambda, LambdaZeroIsOneStepSarsa) {
-  const cliff_walking cliff;
-  sarsa_lambda a(cliff.states(), cliff.actions(),
-                 make_sarsa_lambda(0.5, 0.0, trace_kind::accumulating));
-  sarsa b(cliff.states(), cliff.actions(), make_sarsa_lambda(0.5, 0.0, trace_kind::accumulating));
-  rng ra(3), rb(3);
-  for (int e = 0; e < 100; ++e) {
-    (void)run_episode(cliff, a, ra, 100000);
-    (void)run_episode(cliff, b, rb, 100000);
-  }
-  EXPECT_EQ(a.q(), b.q());
 }
 
 TEST(SarsaLambda, EndEpisodeClearsTraces) {

@@ -1,4 +1,4 @@
-#include "rl/sarsa.hpp"
+#include "rl/td_control.hpp"
 
 #include <cstdio>
 
@@ -6,7 +6,6 @@
 
 #include "rl/environments/cliff_walking.hpp"
 #include "rl/environments/windy_gridworld.hpp"
-#include "rl/q_learning.hpp"
 
 namespace gnp::rl {
 namespace {

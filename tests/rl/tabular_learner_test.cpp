@@ -8,12 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "rl/expected_sarsa.hpp"
 #include "rl/fuzzy_q_learning.hpp"
-#include "rl/q_lambda.hpp"
-#include "rl/q_learning.hpp"
-#include "rl/sarsa.hpp"
-#include "rl/sarsa_lambda.hpp"
+#include "rl/td_control.hpp"
 #include "tests/allocation_counter.hpp"
 
 GNP_DEFINE_ALLOCATION_COUNTER()
@@ -115,6 +111,12 @@ TEST(TabularLearner, PerStepCallsDoNotAllocate) {
   EXPECT_EQ(allocations_in_steps(d, r), 0U);
   EXPECT_EQ(allocations_in_steps(e, r), 0U);
   EXPECT_EQ(allocations_in_steps(f, r), 0U);
+  // Copies (clones of a learning controller or GNP program) learn without allocating either,
+  // however many traces were live when they were made.
+  sarsa_lambda d_copy = d;
+  q_lambda e_copy(e);
+  EXPECT_EQ(allocations_in_steps(d_copy, r), 0U);
+  EXPECT_EQ(allocations_in_steps(e_copy, r), 0U);
 
   fuzzy_q_learning fql(3, {-1.0, 0.0, 1.0}, p);
   std::array<double, 3> w = {0.2, 0.5, 0.3};

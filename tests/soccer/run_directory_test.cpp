@@ -86,6 +86,39 @@ TEST_F(RunDirectory, AnUnreadableCheckpointIsKeptAsCorruptNeverDeleted) {
   EXPECT_EQ(list_checkpoints(dir / "checkpoints").size(), 2u);
 }
 
+TEST_F(RunDirectory, ARunOfAnEarlierConfigFormKeepsItsCheckpoints) {
+  // Generation 1 of a GNP-RL run written when the GNP-RL parameters were flat keys (epsilon,
+  // alpha, ..., q_init) of genome.params; its config.json is the config the checkpoint embeds.
+  const fs::path written =
+      fs::path(GNP_SOURCE_DIR) / "fuzz/corpus/checkpoint/gnp-rl-pursuit-gen-000001.json";
+  const json doc = read_json_file(written);
+  const json& old_config = doc.at("config");
+  ASSERT_TRUE(old_config.at("genome").at("params").contains("q_init"));
+  fs::create_directories(dir / "checkpoints");
+  write_file_atomic(dir / "config.json", old_config.dump(2));
+  fs::copy_file(written, dir / "checkpoints" / "gen-000001.json");  // its sealed bytes
+  // Resolved now, the config reads as the learner object and hashes otherwise...
+  const json now = resolve_config(old_config);
+  EXPECT_TRUE(now.at("genome").at("params").contains("learner"));
+  const std::string now_hash = config_identity_hash(now);
+  ASSERT_NE(now_hash, doc.at("config_sha256").get<std::string>());
+  EXPECT_THROW(read_checkpoint_document(dir / "checkpoints" / "gen-000001.json", now_hash),
+               input_error);
+  // ...but the checkpoint belongs to the config.json beside it, so the run still reads.
+  bool used = false;
+  EXPECT_TRUE(use_newest_checkpoint(
+      dir, now_hash, false, nullptr,
+      [&](const json& d, const fs::path&) { used = d.at("generation") == 1; }));
+  EXPECT_TRUE(used);
+  // A config.json edited since is another config: its checkpoints are refused.
+  json edited = old_config;
+  edited["population_size"] = 7;
+  write_file_atomic(dir / "config.json", edited.dump(2));
+  EXPECT_THROW(use_newest_checkpoint(dir, config_identity_hash(resolve_config(edited)), false,
+                                     nullptr, [](const json&, const fs::path&) {}),
+               input_error);
+}
+
 TEST(RunExperiment, RefusesWhatIsNotASoccerRun) {
   EXPECT_THROW(load_run_experiment("/nonexistent-run"), input_error);
   const json c = json::parse(R"({"genome": {"id": "real_vector"}, "problem": {"id": "sphere"}})");

@@ -10,8 +10,7 @@ namespace {
 
 const evo::gnp_space& space(bool learning) {
   static const evo::gnp_space plain(nlohmann::json::parse(R"({"sub_nodes": 1})"));
-  static const evo::gnp_space rl(
-      nlohmann::json::parse(R"({"sub_nodes": 2, "learning": true, "epsilon": 0.1})"));
+  static const evo::gnp_space rl(nlohmann::json::parse(R"({"sub_nodes": 2, "learning": true})"));
   return learning ? rl : plain;
 }
 

@@ -13,7 +13,8 @@ using nlohmann::json;
 
 const evo::gnp_space& space() {
   static const evo::gnp_space s(json::parse(R"({"sub_nodes": 2, "learning": true,
-                                                 "epsilon": 0.2, "fuzzy_judgments": true})"));
+                                                 "learner": {"policy": {"schedule": {"start": 0.2}}},
+                                                 "fuzzy_judgments": true})"));
   return s;
 }
 

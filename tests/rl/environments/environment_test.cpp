@@ -4,7 +4,7 @@
 
 #include "rl/environments/cliff_walking.hpp"
 #include "rl/q_table.hpp"
-#include "rl/sarsa.hpp"
+#include "rl/td_control.hpp"
 
 namespace gnp::rl {
 namespace {
