@@ -1,5 +1,5 @@
 #pragma once
-// Reward functions for the learning controllers, registered by id with their parameters:
+// Per-step reward functions for every learner, registered by id with their parameters:
 //
 //   auto r = gnp::control::reward_registry().create("pursuit", "reward");
 //   runner.run(scenario, controller, seed, episode, {.reward = r.get()});
@@ -12,6 +12,10 @@
 //   pursuit          rewards/pursuit.hpp          facing the ball, a bonus on every reach
 //   wall-avoidance   rewards/wall_avoidance.hpp   moving forwards, penalties near and on walls
 //   pursuit-avoid    rewards/pursuit_avoid.hpp    pursuit plus the wall penalties, weighted
+//   pursuit-progress rewards/pursuit_progress.hpp progress towards the ball (GNP-RL's default)
+//
+// One registry serves every learner: the learning controllers' training, the `controller` node's
+// on-line learning and GNP-RL's Sarsa (the soccer problem's `reward`).
 
 #include <memory>
 

@@ -2,6 +2,16 @@
 
 namespace gnp {
 
+bool same_but_separators(const std::string& a, const std::string& b) noexcept {
+  if (a.size() != b.size() || a == b) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const char x = a[i] == '_' ? '-' : a[i];
+    const char y = b[i] == '_' ? '-' : b[i];
+    if (x != y) return false;
+  }
+  return true;
+}
+
 std::vector<const registry_base*>& registry_catalog() {
   static std::vector<const registry_base*> catalog;
   return catalog;

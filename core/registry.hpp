@@ -51,6 +51,9 @@ class registry_base {
   std::string m_kind;
 };
 
+/// True when `a` and `b` differ only in '-' against '_' (`wall-avoidance`, `wall_avoidance`).
+bool same_but_separators(const std::string& a, const std::string& b) noexcept;
+
 /// Every registry created so far, in creation order.
 std::vector<const registry_base*>& registry_catalog();
 
@@ -83,6 +86,11 @@ class registry final : public registry_base {
     m_entries.emplace(e.id, std::move(e));
   }
 
+  /// `old_id` names what is now `now`: asked for, it is refused with a message naming `now`.
+  void retire(std::string old_id, std::string now) {
+    m_retired.emplace(std::move(old_id), std::move(now));
+  }
+
   const entry* find(const std::string& id) const {
     const auto it = m_entries.find(id);
     return it == m_entries.end() ? nullptr : &it->second;
@@ -91,10 +99,17 @@ class registry final : public registry_base {
   /// The entry for `id`, or an `input_error` at `path` listing the known ids.
   const entry& at(const std::string& id, const std::string& path) const {
     if (const entry* e = find(id)) return *e;
+    const std::string unknown = "unknown " + kind() + " '" + id + "'";
+    if (const auto r = m_retired.find(id); r != m_retired.end())
+      throw input_error(
+          path, unknown + "; did you mean '" + r->second + "'? (its id in earlier versions)");
     std::string known;
-    for (const auto& [k, v] : m_entries)
+    for (const auto& [k, v] : m_entries) {
       known += (known.empty() ? "" : ", ") + k;
-    throw input_error(path, "unknown " + kind() + " '" + id + "'; known: " + known);
+      if (same_but_separators(k, id))
+        throw input_error(path, unknown + "; did you mean '" + k + "'?");
+    }
+    throw input_error(path, unknown + "; known: " + known);
   }
 
   /// `{"id": id, "params": resolved}` for a plug-in reference, validated against its schema.
@@ -135,6 +150,7 @@ class registry final : public registry_base {
 
  private:
   std::map<std::string, entry> m_entries;
+  std::map<std::string, std::string> m_retired;
 };
 
 }  // namespace gnp

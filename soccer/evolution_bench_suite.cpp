@@ -26,7 +26,7 @@ constexpr const char* k_fallback_config = R"({
              "learner": {"alpha": 0.1, "gamma": 0.9, "policy": {"kind": "epsilon_greedy",
              "schedule": {"kind": "constant", "start": 0.1}}}}},
   "problem": {"id": "soccer", "params": {"scenario": "random", "episodes": 4,
-              "episode": {"steps": 900}, "fitness": "ball_pursuit", "reward": "pursuit_reward"}},
+              "episode": {"steps": 900}, "fitness": "ball_pursuit", "reward": "pursuit-progress"}},
   "pipeline": [{"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},
     {"id": "select", "params": {"tournament_size": 6}},
     {"id": "vary", "params": {"elites": 1, "crossover_offspring": 120, "mutation_offspring": 179,

@@ -25,11 +25,10 @@ soccer_run run_scored_episodes(const episode_setting& setting, sim::controller& 
                                std::uint64_t episode_seed, std::size_t count) {
   sim::episode_runner runner(setting.world, setting.episode);
   const fitness::fitness_function_ptr fit = setting.fitness.clone();
-  const fitness::step_reward_ptr reward = setting.reward ? setting.reward->clone() : nullptr;
   scoring_observer observer(*fit);
   sim::episode_hooks hooks;
   hooks.observer = &observer;
-  hooks.reward = reward.get();
+  hooks.reward = setting.reward;
   soccer_run out;
   out.episodes.reserve(count);
   out.scores.reserve(count);
@@ -39,7 +38,6 @@ soccer_run run_scored_episodes(const episode_setting& setting, sim::controller& 
   double total = 0.0;
   for (std::size_t e = 0; e < count; ++e) {
     fit->begin();
-    if (reward) reward->begin();
     out.episodes.push_back(runner.run(setting.scenario, controller, episode_seed, e, hooks));
     fitness::episode_score s = fit->finish();
     if (!std::isfinite(s.score))

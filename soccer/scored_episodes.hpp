@@ -8,8 +8,9 @@
 //
 // Episode e (0-based) runs with `episode_seed` and index e (sim::episode_runner), so two
 // controllers given the same seed meet the same starts and respawns. The fitness function (and
-// the reward, if any) is cloned once per call and restarted (`begin`) before every episode; the
-// controller keeps its state across the episodes (the runner resets it at each start).
+// is cloned once per call and restarted (`begin`) before every episode; the reward, if any, keeps
+// no state (control/reward.hpp), so one instance serves every call; the controller keeps its
+// state across the episodes (the runner resets it at each start).
 
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +18,6 @@
 
 #include "core/problem.hpp"
 #include "fitness/fitness_function.hpp"
-#include "fitness/reward_function.hpp"
 #include "sim/controller.hpp"
 #include "sim/episode.hpp"
 #include "sim/metrics.hpp"
@@ -44,7 +44,7 @@ struct episode_setting {
   const sim::episode_options& episode;
   const sim::scenario& scenario;
   const fitness::fitness_function& fitness;
-  const fitness::step_reward* reward = nullptr;  ///< per-step reward of learning controllers
+  sim::reward_function* reward = nullptr;  ///< per-step reward of learning controllers
 };
 
 /// `count` episodes of `controller`; throws std::runtime_error when the fitness function returns

@@ -5,8 +5,8 @@
 
 namespace gnp::soccer {
 
+using control::reward_registry;
 using fitness::fitness_function_registry;
-using fitness::reward_registry;
 
 namespace {
 
@@ -24,7 +24,8 @@ const schema& soccer_problem::param_schema() {
     t.integer("episodes", 3, 1, 100000, "episodes per evaluation");
     t.any("scenario", "random", "scenario of the starts: an id or {id, params}");
     t.any("fitness", "ball_pursuit", "fitness function: an id or {id, params}");
-    t.any("reward", "pursuit_reward", "GNP-RL per-step reward: an id or {id, params}; null: none");
+    t.any("reward", "pursuit-progress",
+          "GNP-RL per-step reward: an id or {id, params}; null: none");
     t.add({"learning",
            param_type::boolean,
            nullptr,

@@ -9,9 +9,9 @@
 //   episodes   episodes per evaluation (E, default 3)
 //   scenario   the scenario starts are drawn from (default "random")
 //   fitness    the fitness function (default "ball_pursuit")
-//   reward     the per-step reward for GNP-RL (default "pursuit_reward"; null: none)
-//   learning   null: the genome space's setting; true/false overrides it (testing mode: false)
-//   epsilon    null: the space's; a number overrides it
+//   reward     the per-step reward for GNP-RL (default "pursuit-progress", control/reward.hpp;
+//   null: none) learning   null: the genome space's setting; true/false overrides it (testing mode:
+//   false) epsilon    null: the space's; a number overrides it
 //
 // Common random numbers: episode e of generation g runs with the episode seed
 // `ctx.shared_stream(tag("soccer.episodes")).next()` and index e, so every individual of a
@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
+#include "control/reward.hpp"
 #include "core/problem.hpp"
 #include "evo/gnp_program.hpp"
 #include "evo/gnp_space.hpp"
 #include "fitness/fitness_function.hpp"
-#include "fitness/reward_function.hpp"
 #include "sim/episode.hpp"
 #include "sim/scenario.hpp"
 #include "soccer/scored_episodes.hpp"
@@ -83,7 +83,7 @@ class soccer_problem final : public problem<evo::gnp_genome> {
   std::size_t m_episodes;
   sim::scenario_ptr m_scenario;
   fitness::fitness_function_ptr m_fitness;
-  fitness::step_reward_ptr m_reward;
+  control::reward_ptr m_reward;
   evo::rl_options m_rl;
   std::vector<std::string> m_objective_names;
 };

@@ -1,6 +1,7 @@
 #include "control/reward.hpp"
 #include "control/rewards/pursuit.hpp"
 #include "control/rewards/pursuit_avoid.hpp"
+#include "control/rewards/pursuit_progress.hpp"
 #include "control/rewards/wall_avoidance.hpp"
 
 namespace gnp::control {
@@ -59,6 +60,25 @@ pursuit_reward make_pursuit(const nlohmann::json& p) {
                                wall_avoidance_reward(0.0, num(p, "proximity_weight"),
                                                      num(p, "safe_m"), num(p, "contact_penalty")));
                          }});
+
+  const pursuit_progress_weights d;
+  reward_registry().add(
+      {"pursuit-progress", "reach bonus plus progress in angle and distance to the ball (GNP-RL)",
+       gnp::schema()
+           .number("reach_reward", d.reach, {}, {}, "reward for a reach")
+           .number("angle_weight", d.angle, {}, {},
+                   "weight of the decrease of |angle to ball| / 180")
+           .number("distance_weight", d.distance, {}, {},
+                   "weight of the decrease of the distance to the ball, per m")
+           .number("wall_penalty", d.wall, {}, {}, "subtracted on a step with a wall contact"),
+       [](const nlohmann::json& p) -> reward_ptr {
+         return std::make_unique<pursuit_progress_reward>(
+             pursuit_progress_weights{num(p, "reach_reward"), num(p, "angle_weight"),
+                                      num(p, "distance_weight"), num(p, "wall_penalty")});
+       }});
+  // The id GNP-RL's reward had in a registry of its own, before the rewards became one registry
+  // with one id style.
+  reward_registry().retire("pursuit_reward", "pursuit-progress");
   return true;
 }();
 

@@ -1,9 +1,9 @@
-// The reward contract, on every registered id of both reward registries: the learning
-// controllers' rewards (control/reward.hpp: deterministic, no state between steps, so one instance
-// serves a whole training run) and GNP-RL's per-step rewards (fitness/reward_function.hpp: `begin`
-// before every episode, `clone` per evaluation). Each builds from its defaults, gives finite
-// rewards on random steps, gives the same reward for the same step, and refuses a parameter it
-// does not have, naming it.
+// The reward contract, on every registered id of the one reward registry (control/reward.hpp),
+// which serves the learning controllers' training, the controller node's on-line learning and
+// GNP-RL: deterministic, no state between steps, so one instance serves a whole training run or
+// every evaluation of a problem. Each builds from its defaults, gives finite rewards on random
+// steps, gives the same reward for the same step, and refuses a parameter it does not have,
+// naming it.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "control/reward.hpp"
-#include "fitness/reward_function.hpp"
 #include "tests/integration/conformance_support.hpp"
 
 namespace gnp {
@@ -42,9 +41,9 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   return conformance::id_test_name(info.param);
 }
 
-struct ControlRewardConformance : ::testing::TestWithParam<std::string> {};
+struct RewardConformance : ::testing::TestWithParam<std::string> {};
 
-TEST_P(ControlRewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetweenSteps) {
+TEST_P(RewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetweenSteps) {
   const auto a = control::reward_registry().create(GetParam(), "reward");
   const auto b = control::reward_registry().create(GetParam(), "reward");
   const auto steps = random_steps(3, 200);
@@ -60,40 +59,32 @@ TEST_P(ControlRewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetwee
   }
 }
 
-TEST_P(ControlRewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
+TEST_P(RewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
   conformance::refuses_an_unknown_parameter(control::reward_registry(), GetParam(), "reward");
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, ControlRewardConformance,
+INSTANTIATE_TEST_SUITE_P(Registered, RewardConformance,
                          ::testing::ValuesIn(control::reward_registry().ids()), test_name);
 
-struct StepRewardConformance : ::testing::TestWithParam<std::string> {};
-
-TEST_P(StepRewardConformance, FiniteAndTheSameFromAClone) {
-  const auto a = fitness::reward_registry().create(GetParam(), "reward");
-  const auto steps = random_steps(4, 200);
-  a->begin();
-  std::vector<double> first;
-  for (const auto& s : steps) {
-    first.push_back(a->reward(s.before, s.cmd, s.after));
-    ASSERT_TRUE(std::isfinite(first.back())) << GetParam() << " step " << s.before.step;
-  }
-  // A clone, and the original after `begin`, give the same episode again.
-  const auto b = a->clone();
-  for (auto* r : {a.get(), b.get()}) {
-    r->begin();
-    for (std::size_t i = 0; i < steps.size(); ++i)
-      EXPECT_EQ(r->reward(steps[i].before, steps[i].cmd, steps[i].after), first[i])
-          << GetParam() << " step " << i;
-  }
+TEST(RewardRegistry, IdsOfEarlierVersionsAndOtherSeparatorsAreRefusedWithTheIdMeant) {
+  const auto message = [](const char* id) {
+    try {
+      (void)control::reward_registry().create(id, "problem.params.reward");
+    } catch (const input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("pursuit_reward"),
+            "problem.params.reward.id: unknown reward 'pursuit_reward'; did you mean "
+            "'pursuit-progress'? (its id in earlier versions)");
+  EXPECT_EQ(message("wall_avoidance"),
+            "problem.params.reward.id: unknown reward 'wall_avoidance'; did you mean "
+            "'wall-avoidance'?");
+  EXPECT_NE(message("walls").find("; known: pursuit, pursuit-avoid, pursuit-progress, "
+                                  "wall-avoidance"),
+            std::string::npos);
 }
-
-TEST_P(StepRewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
-  conformance::refuses_an_unknown_parameter(fitness::reward_registry(), GetParam(), "reward");
-}
-
-INSTANTIATE_TEST_SUITE_P(Registered, StepRewardConformance,
-                         ::testing::ValuesIn(fitness::reward_registry().ids()), test_name);
 
 }  // namespace
 }  // namespace gnp

@@ -87,10 +87,11 @@ TEST_F(RunDirectory, AnUnreadableCheckpointIsKeptAsCorruptNeverDeleted) {
 }
 
 TEST_F(RunDirectory, ARunOfAnEarlierConfigFormKeepsItsCheckpoints) {
-  // Generation 1 of a GNP-RL run written when the GNP-RL parameters were flat keys (epsilon,
-  // alpha, ..., q_init) of genome.params; its config.json is the config the checkpoint embeds.
-  const fs::path written =
-      fs::path(GNP_SOURCE_DIR) / "fuzz/corpus/checkpoint/gnp-rl-pursuit-gen-000001.json";
+  // Generation 1 of a flagship-family run written when the GNP-RL parameters were flat keys
+  // (epsilon, alpha, ..., q_init) of genome.params; its config.json is the config the checkpoint
+  // embeds.
+  const fs::path written = fs::path(GNP_SOURCE_DIR) /
+                           "fuzz/corpus/checkpoint/gnp-frl-flc-short-training-gen-000001.json";
   const json doc = read_json_file(written);
   const json& old_config = doc.at("config");
   ASSERT_TRUE(old_config.at("genome").at("params").contains("q_init"));
