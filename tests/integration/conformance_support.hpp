@@ -83,4 +83,9 @@ inline std::string id_test_name(const std::string& id) {
   return name;
 }
 
+/// The test-name generator of a suite instantiated over registered ids.
+inline std::string param_name(const ::testing::TestParamInfo<std::string>& info) {
+  return id_test_name(info.param);
+}
+
 }  // namespace gnp::conformance

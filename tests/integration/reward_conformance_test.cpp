@@ -37,10 +37,6 @@ std::vector<step> random_steps(std::uint64_t seed, std::size_t n) {
   return steps;
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-  return conformance::id_test_name(info.param);
-}
-
 struct RewardConformance : ::testing::TestWithParam<std::string> {};
 
 TEST_P(RewardConformance, FiniteAndTheSameForTheSameStepWithNoStateBetweenSteps) {
@@ -64,7 +60,8 @@ TEST_P(RewardConformance, AParameterItDoesNotHaveIsRefusedByName) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, RewardConformance,
-                         ::testing::ValuesIn(control::reward_registry().ids()), test_name);
+                         ::testing::ValuesIn(control::reward_registry().ids()),
+                         conformance::param_name);
 
 TEST(RewardRegistry, IdsOfEarlierVersionsAndOtherSeparatorsAreRefusedWithTheIdMeant) {
   const auto message = [](const char* id) {
