@@ -25,4 +25,9 @@ foreach(source ${bench_sources})
     # Eigen only for the comparison of its arrays with the engine's loop over the samples.
     target_link_libraries(${exe} PRIVATE ${GNP_FUZZYLITE_LIBRARY} Eigen3::Eigen)
   endif()
+  # That every benchmark still runs to its end (a few iterations each, timings not looked at):
+  # a benchmark that throws is a lost measurement, found only when someone wants the figure.
+  if(GNP_BUILD_TESTS)
+    add_test(NAME Bench.${name}.runs COMMAND ${exe} --benchmark_min_time=0.001)
+  endif()
 endforeach()

@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "control/model_store.hpp"
+#include "core/experiment.hpp"
 #include "core/json_io.hpp"
 #include "evo/gnp_program.hpp"
 #include "sim/episode.hpp"
@@ -84,15 +86,24 @@ void BM_gnp_rl_controlled_step(benchmark::State& state) {
 }
 BENCHMARK(BM_gnp_rl_controlled_step)->Unit(benchmark::kMillisecond);
 
+/// The flagship's config resolved (so its node training configs get their seeds, as in a run
+/// of seed 1).
 const nlohmann::json& flagship_config() {
   static const nlohmann::json c =
-      read_json_file(std::string(GNP_SOURCE_DIR) + "/configs/gnp-frl.json");
+      resolve_config(read_json_file(std::string(GNP_SOURCE_DIR) + "/configs/gnp-frl.json"));
   return c;
 }
 
-/// The flagship's space; its trained nodes are trained here once (seed 1, about 4 s, in memory).
+/// The flagship's space with its trained nodes bound to an in-memory model store: the models
+/// are trained once, when the first flagship benchmark starts (a few seconds, outside the timed
+/// loop).
 const evo::gnp_space& flagship_space() {
-  static const evo::gnp_space s(flagship_config().at("genome").at("params"));
+  static control::model_store models;
+  static const evo::gnp_space s = [] {
+    evo::gnp_space space(flagship_config().at("genome").at("params"));
+    space.bind_models(models);
+    return space;
+  }();
   return s;
 }
 
