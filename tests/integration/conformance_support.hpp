@@ -54,11 +54,11 @@ inline sim::command random_command(rng& r) {
                            : sim::command::steer(r.uniform(-1.0, 1.0), r.uniform(-20.0, 20.0));
 }
 
-/// Building `spec` (an id, or {id, params}) of `reg` with a parameter it does not have fails,
-/// naming the parameter under `where`.
-template <class Registry>
+/// Building `spec` (an id, or {id, params}) of `reg` (with the factory's further `args`) with a
+/// parameter it does not have fails, naming the parameter under `where`.
+template <class Registry, class... Args>
 void refuses_an_unknown_parameter(const Registry& reg, nlohmann::json spec,
-                                  const std::string& where) {
+                                  const std::string& where, const Args&... args) {
   if (spec.is_string()) {
     nlohmann::json object = nlohmann::json::object();
     object["id"] = spec.get<std::string>();
@@ -68,7 +68,7 @@ void refuses_an_unknown_parameter(const Registry& reg, nlohmann::json spec,
   spec["params"]["no_such_parameter"] = 1;
   const std::string id = spec.at("id").get<std::string>();
   try {
-    (void)reg.create(spec, where);
+    (void)reg.create(spec, where, args...);
     ADD_FAILURE() << id << " accepted a parameter it does not have";
   } catch (const input_error& e) {
     EXPECT_EQ(e.where(), where + ".params.no_such_parameter") << id << ": " << e.what();

@@ -90,40 +90,28 @@ struct MutationConformance : ::testing::TestWithParam<std::string> {
   }
 };
 
-#define GNP_OPERATOR_SUITES(G, Name)                                                     \
-  using Name##Crossover = CrossoverConformance<G>;                                       \
-  TEST_P(Name##Crossover, DeterministicSoundChildren) {                                  \
-    check();                                                                             \
-  }                                                                                      \
-  TEST_P(Name##Crossover, AParameterItDoesNotHaveIsRefusedByName) {                      \
-    try {                                                                                \
-      (void)crossover_registry<G>().create(                                              \
-          json{{"id", GetParam()}, {"params", {{"no_such_parameter", 1}}}}, "crossover", \
-          default_space<G>());                                                           \
-      ADD_FAILURE() << GetParam() << " accepted a parameter it does not have";           \
-    } catch (const input_error& e) {                                                     \
-      EXPECT_EQ(e.where(), "crossover.params.no_such_parameter") << e.what();            \
-    }                                                                                    \
-  }                                                                                      \
-  INSTANTIATE_TEST_SUITE_P(Registered, Name##Crossover,                                  \
-                           ::testing::ValuesIn(crossover_registry<G>().ids()),           \
-                           conformance::param_name);                                     \
-  using Name##Mutation = MutationConformance<G>;                                         \
-  TEST_P(Name##Mutation, DeterministicSoundAndMoving) {                                  \
-    check();                                                                             \
-  }                                                                                      \
-  TEST_P(Name##Mutation, AParameterItDoesNotHaveIsRefusedByName) {                       \
-    try {                                                                                \
-      (void)mutation_registry<G>().create(                                               \
-          json{{"id", GetParam()}, {"params", {{"no_such_parameter", 1}}}}, "mutation",  \
-          default_space<G>());                                                           \
-      ADD_FAILURE() << GetParam() << " accepted a parameter it does not have";           \
-    } catch (const input_error& e) {                                                     \
-      EXPECT_EQ(e.where(), "mutation.params.no_such_parameter") << e.what();             \
-    }                                                                                    \
-  }                                                                                      \
-  INSTANTIATE_TEST_SUITE_P(Registered, Name##Mutation,                                   \
-                           ::testing::ValuesIn(mutation_registry<G>().ids()),            \
+#define GNP_OPERATOR_SUITES(G, Name)                                                            \
+  using Name##Crossover = CrossoverConformance<G>;                                              \
+  TEST_P(Name##Crossover, DeterministicSoundChildren) {                                         \
+    check();                                                                                    \
+  }                                                                                             \
+  TEST_P(Name##Crossover, AParameterItDoesNotHaveIsRefusedByName) {                             \
+    conformance::refuses_an_unknown_parameter(crossover_registry<G>(), GetParam(), "crossover", \
+                                              default_space<G>());                              \
+  }                                                                                             \
+  INSTANTIATE_TEST_SUITE_P(Registered, Name##Crossover,                                         \
+                           ::testing::ValuesIn(crossover_registry<G>().ids()),                  \
+                           conformance::param_name);                                            \
+  using Name##Mutation = MutationConformance<G>;                                                \
+  TEST_P(Name##Mutation, DeterministicSoundAndMoving) {                                         \
+    check();                                                                                    \
+  }                                                                                             \
+  TEST_P(Name##Mutation, AParameterItDoesNotHaveIsRefusedByName) {                              \
+    conformance::refuses_an_unknown_parameter(mutation_registry<G>(), GetParam(), "mutation",   \
+                                              default_space<G>());                              \
+  }                                                                                             \
+  INSTANTIATE_TEST_SUITE_P(Registered, Name##Mutation,                                          \
+                           ::testing::ValuesIn(mutation_registry<G>().ids()),                   \
                            conformance::param_name)
 
 GNP_OPERATOR_SUITES(real_vector, RealVector);
