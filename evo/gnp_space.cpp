@@ -52,48 +52,36 @@ const schema& gnp_space::param_schema() {
 // and checkpoints written then hold them in their resolved configs, so they are read as the
 // learner they mean; a config may not give both forms.
 nlohmann::json gnp_space::upgrade_params(const nlohmann::json& params) {
-  static const char* const flat[] = {"epsilon", "alpha",  "gamma",
-                                     "lambda",  "q_init", "replacing_traces"};
+  // Each earlier key and the learner key it became.
+  static const std::pair<const char*, const char*> moved[] = {{"alpha", "alpha"},
+                                                              {"gamma", "gamma"},
+                                                              {"lambda", "lambda"},
+                                                              {"q_init", "initial_q"},
+                                                              {"replacing_traces", "traces"},
+                                                              {"epsilon", "policy"}};
   if (!params.is_object()) return params;
-  bool any = false;
-  for (const char* key : flat)
-    any = any || params.contains(key);
-  if (!any) return params;
-  if (params.contains("learner"))
-    for (const char* key : flat)
-      if (params.contains(key))
-        throw input_error(key, "is the earlier form of learner." +
-                                   std::string(key == std::string("q_init") ? "initial_q"
-                                               : key == std::string("replacing_traces") ? "traces"
-                                               : key == std::string("epsilon")          ? "policy"
-                                                                                        : key) +
-                                   "; give learner only");
   nlohmann::json out = params;
   nlohmann::json learner = nlohmann::json::object();
-  auto take = [&](const char* key, const char* as) {
-    if (!out.contains(key)) return;
-    learner[as] = out.at(key);
+  for (const auto& [key, as] : moved) {
+    if (!out.contains(key)) continue;
+    if (params.contains("learner"))
+      throw input_error(
+          key, std::string("is the earlier form of learner.") + as + "; give learner only");
+    const nlohmann::json value = out.at(key);
     out.erase(key);
-  };
-  take("alpha", "alpha");
-  take("gamma", "gamma");
-  take("lambda", "lambda");
-  take("q_init", "initial_q");
-  if (out.contains("replacing_traces")) {
-    const nlohmann::json& r = out.at("replacing_traces");
-    if (!r.is_boolean()) throw input_error("replacing_traces", "must be a boolean");
-    learner["traces"] = r.get<bool>() ? "replacing" : "accumulating";
-    out.erase("replacing_traces");
+    if (std::string(key) == "replacing_traces") {
+      if (!value.is_boolean()) throw input_error(key, "must be a boolean");
+      learner[as] = value.get<bool>() ? "replacing" : "accumulating";
+    } else if (std::string(key) == "epsilon") {
+      if (!value.is_number() || !(value.get<double>() >= 0.0 && value.get<double>() <= 1.0))
+        throw input_error(key, "must be a number in [0, 1]");
+      learner[as] = {{"kind", "epsilon_greedy"},
+                     {"schedule", {{"kind", "constant"}, {"start", value}}}};
+    } else {
+      learner[as] = value;
+    }
   }
-  if (out.contains("epsilon")) {
-    const nlohmann::json& e = out.at("epsilon");
-    if (!e.is_number() || !(e.get<double>() >= 0.0 && e.get<double>() <= 1.0))
-      throw input_error("epsilon", "must be a number in [0, 1]");
-    learner["policy"] = {{"kind", "epsilon_greedy"},
-                         {"schedule", {{"kind", "constant"}, {"start", e}}}};
-    out.erase("epsilon");
-  }
-  out["learner"] = std::move(learner);
+  if (!learner.empty()) out["learner"] = std::move(learner);
   return out;
 }
 
