@@ -1,5 +1,6 @@
 #include "core/islands/island_runner.hpp"
 
+#include <cstdint>
 #include <exception>
 #include <iostream>
 #include <thread>
@@ -74,7 +75,9 @@ int run_threads(const nlohmann::json& resolved, const run_request& request,
     links.emplace_back(hub, i);
   std::vector<island_outcome> outcomes(c.count);
   std::vector<std::exception_ptr> errors(c.count);
-  std::vector<bool> secondary(c.count, false);
+  // One byte per island: each thread writes its own element, and std::vector<bool> packs
+  // neighbours into one word, which would make those writes a data race.
+  std::vector<std::uint8_t> secondary(c.count, 0);
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < c.count; ++i)
     threads.emplace_back([&, i] {
@@ -84,7 +87,7 @@ int run_threads(const nlohmann::json& resolved, const run_request& request,
       } catch (const island_failure& e) {
         // Usually the echo of another island's failure; reported only if nothing else was.
         errors[i] = std::current_exception();
-        secondary[i] = true;
+        secondary[i] = 1;
         hub.abort(e.what());
       } catch (const std::exception& e) {
         errors[i] = std::current_exception();
