@@ -177,9 +177,7 @@ TEST_P(ControllerConformance, AParameterItDoesNotHaveIsRefusedByName) {
 
 INSTANTIATE_TEST_SUITE_P(Registered, ControllerConformance,
                          ::testing::ValuesIn(sim::controller_registry().ids()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return conformance::id_test_name(info.param);
-                         });
+                         conformance::param_name);
 
 }  // namespace
 }  // namespace gnp

@@ -101,9 +101,7 @@ TEST_P(NodeFunctionConformance, AParameterItDoesNotHaveIsRefusedByName) {
 
 INSTANTIATE_TEST_SUITE_P(Registered, NodeFunctionConformance,
                          ::testing::ValuesIn(evo::node_function_registry().ids()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return conformance::id_test_name(info.param);
-                         });
+                         conformance::param_name);
 
 }  // namespace
 }  // namespace gnp
