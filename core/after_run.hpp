@@ -2,7 +2,7 @@
 // Steps that run once an experiment has finished: tests of the best individual, summaries.
 // A config lists them under `after_run` as plug-in references, in order:
 //
-//   "after_run": [{"id": "soccer_test", "params": {"scenarios": ["test-set"]}}]
+//   "after_run": [{"id": "soccer-test", "params": {"scenarios": ["test-set"]}}]
 //
 // They run when the run ends by a stop criterion (not when a signal stops it), after `gnp run`
 // and after a `gnp resume` that finishes the run, on single-population runs. They read what the
@@ -10,7 +10,7 @@
 // not part of the experiment's identity, so a finished run's tests can change without making
 // its checkpoints foreign. Registered by id from the folder that knows the experiment:
 //
-//   after_run_registry().add({"my_report", "doc", schema, [](const json& p) { ... }});
+//   after_run_registry().add({"my-report", "doc", schema, [](const json& p) { ... }});
 
 #include <filesystem>
 #include <iosfwd>

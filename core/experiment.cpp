@@ -17,6 +17,7 @@ std::map<std::string, const experiment_kind*>& experiment_kinds() {
 }
 
 void add_experiment_kind(const std::string& genome_id, const experiment_kind* kind) {
+  require_plugin_id("genome kind", genome_id);
   if (!experiment_kinds().emplace(genome_id, kind).second)
     throw std::logic_error("genome kind '" + genome_id + "' registered twice");
 }
@@ -164,8 +165,12 @@ nlohmann::json resolve_config(const nlohmann::json& config) {
   const auto it = experiment_kinds().find(genome.id);
   if (it == experiment_kinds().end()) {
     std::string known;
-    for (const auto& [id, k] : experiment_kinds())
+    for (const auto& [id, k] : experiment_kinds()) {
+      if (same_but_separators(id, genome.id))
+        throw input_error("genome.id",
+                          "unknown genome kind '" + genome.id + "'; did you mean '" + id + "'?");
       known += (known.empty() ? "" : ", ") + id;
+    }
     throw input_error("genome.id", "unknown genome kind '" + genome.id + "'; known: " + known);
   }
   const auto prep = config_preparers().find(genome.id);

@@ -2,7 +2,7 @@
 // The experiment kind of one genome type: resolves its configs and builds its engine.
 // A genome kind registers one of these (and the standard stages) from its registration unit:
 //
-//   add_experiment_kind("real_vector", new basic_experiment_kind<real_vector>(pipeline_json));
+//   add_experiment_kind("real-vector", new basic_experiment_kind<real_vector>(pipeline_json));
 
 #include <iostream>
 #include <memory>
@@ -96,7 +96,7 @@ class basic_experiment_kind final : public experiment_kind {
       const nlohmann::json& params = pipeline[i].at("params");
       if (id == "evaluate") record = true;
       if (id == "checkpoint" || id == "vary") record = false;
-      if (id == "hill_climb" && params.value("genes", std::string("all")) == "used" && !record)
+      if (id == "hill-climb" && params.value("genes", std::string("all")) == "used" && !record)
         throw input_error(join_path(join_path(join_path("pipeline", i), "params"), "genes"),
                           "'used' needs an evaluate stage before it with no checkpoint or vary "
                           "stage between them (what the evaluation used is not in a checkpoint)");

@@ -25,7 +25,7 @@ namespace {
 nlohmann::json bench_config(const nlohmann::json& problem, int population, int generations) {
   return {{"seed", 1},
           {"population_size", population},
-          {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 30}}}}},
+          {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 30}}}}},
           {"problem", problem},
           {"pipeline", nlohmann::json::parse(R"([
              {"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},

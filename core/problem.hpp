@@ -25,7 +25,7 @@ struct eval_context {
   std::uint64_t seed = 0;        ///< the run seed
   std::uint64_t generation = 0;  ///< the generation being evaluated
   std::uint64_t slot = 0;        ///< the individual's index in the population (or attempt)
-  std::uint64_t purpose = 0;     ///< a tag: tag("evaluate"), tag("hill_climb"), ...
+  std::uint64_t purpose = 0;     ///< a tag: tag("evaluate"), tag("hill-climb"), ...
 
   /// A stream private to this evaluation.
   rng stream(std::uint64_t extra = 0) const {

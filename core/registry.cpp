@@ -12,6 +12,23 @@ bool same_but_separators(const std::string& a, const std::string& b) noexcept {
   return true;
 }
 
+bool is_plugin_id(std::string_view id) noexcept {
+  if (id.empty() || id.front() == '-' || id.back() == '-') return false;
+  char previous = ' ';
+  for (const char c : id) {
+    const bool word = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    if (!word && (c != '-' || previous == '-')) return false;
+    previous = c;
+  }
+  return true;
+}
+
+void require_plugin_id(const std::string& kind, const std::string& id) {
+  if (!is_plugin_id(id))
+    throw std::logic_error(kind + " id '" + id +
+                           "' is not kebab case (lower-case letters and digits joined by '-')");
+}
+
 std::vector<const registry_base*>& registry_catalog() {
   static std::vector<const registry_base*> catalog;
   return catalog;

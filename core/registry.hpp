@@ -25,6 +25,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,13 +47,25 @@ class registry_base {
   /// [{id, doc, params: schema.describe()}] sorted by id.
   virtual nlohmann::json describe() const = 0;
   virtual std::vector<std::string> ids() const = 0;
+  /// Throws the `input_error` a config naming `id` at `path` gets when `id` is not registered.
+  virtual void require(const std::string& id, const std::string& path) const = 0;
 
  private:
   std::string m_kind;
 };
 
-/// True when `a` and `b` differ only in '-' against '_' (`wall-avoidance`, `wall_avoidance`).
+/// True when `a` and `b` differ only in '-' against '_' (`wall-avoidance`, `wall-avoidance`).
 bool same_but_separators(const std::string& a, const std::string& b) noexcept;
+
+/// Plug-in ids are kebab case: lower-case words of letters and digits joined by single '-'
+/// (`fuzzy-rl`, `close-to-wall-1`). One style lets a user guess an id, and lets a miss written
+/// in the other style get a "did you mean" (config keys stay snake case: they are field names,
+/// not values).
+bool is_plugin_id(std::string_view id) noexcept;
+
+/// Throws `std::logic_error` unless `is_plugin_id(id)`: a plug-in with an id of another style
+/// fails when it registers, before any config can name it.
+void require_plugin_id(const std::string& kind, const std::string& id);
 
 /// Every registry created so far, in creation order.
 std::vector<const registry_base*>& registry_catalog();
@@ -81,6 +94,7 @@ class registry final : public registry_base {
   explicit registry(std::string kind) : registry_base(std::move(kind)) {}
 
   void add(entry e) {
+    require_plugin_id(kind(), e.id);
     if (m_entries.count(e.id) != 0)
       throw std::logic_error(kind() + " '" + e.id + "' registered twice");
     m_entries.emplace(e.id, std::move(e));
@@ -139,6 +153,10 @@ class registry final : public registry_base {
     for (const auto& [id, e] : m_entries)
       out.push_back({{"id", id}, {"doc", e.doc}, {"params", e.schema.describe()}});
     return out;
+  }
+
+  void require(const std::string& id, const std::string& path) const override {
+    (void)at(id, path);
   }
 
   std::vector<std::string> ids() const override {

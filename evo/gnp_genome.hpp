@@ -22,7 +22,7 @@
 // JSON. A checkpoint holds hundreds of genomes, so nodes and sub-nodes are positional arrays
 // rather than objects with keys (half the bytes, a fraction of the time to write and read):
 //   {"nodes": [[type, time_delay, [[function, param, q, [connections...]], ...]], ...]}
-// for example ["judgment", 1, [["ball_angle", 0.41, 0.8, [7, 3, 12, 9, 2]]]], with type
+// for example ["judgment", 1, [["ball-angle", 0.41, 0.8, [7, 3, 12, 9, 2]]]], with type
 // "start", "judgment" or "processing". `from_json` also reads the earlier keyed form
 //   {"nodes": [{"type": t, "time_delay": d,
 //               "subs": [{"function": f, "param": p, "q": q, "connections": [...]}]}]}

@@ -57,7 +57,7 @@ void change_function(const gnp_space& space, gnp_genome& g, std::uint32_t i, std
 std::pair<gnp_genome, gnp_genome> node_crossover::apply(const gnp_genome& a, const gnp_genome& b,
                                                         rng& r) const {
   if (a.size() != b.size())
-    throw std::runtime_error("gnp_crossover: parents of " + std::to_string(a.size()) + " and " +
+    throw std::runtime_error("gnp-crossover: parents of " + std::to_string(a.size()) + " and " +
                              std::to_string(b.size()) + " nodes");
   (void)m_space;
   std::pair<gnp_genome, gnp_genome> out{a, b};
@@ -168,7 +168,7 @@ nlohmann::json default_pipeline() {
     {"id": "select", "params": {"tournament_size": 6}},
     {"id": "vary", "params": {"elites": 1, "mutation_offspring": 179,
                               "mutate_crossover_offspring": false,
-                              "crossover": "gnp_crossover", "mutation": "gnp_mutation"}}
+                              "crossover": "gnp-crossover", "mutation": "gnp-mutation"}}
   ])");
 }
 
@@ -196,7 +196,7 @@ mutation_rates rates_from(const nlohmann::json& p) {
 
 [[maybe_unused]] const bool gnp_operators_registered = [] {
   crossover_registry<G>().add(
-      {"gnp_crossover", "Uniform node-wise crossover: nodes swapped with probability Pc.",
+      {"gnp-crossover", "Uniform node-wise crossover: nodes swapped with probability Pc.",
        schema().number("probability", 0.1, 0.0, 1.0, "Pc: probability per node of a swap"),
        [](const nlohmann::json& p, const gnp_space& s) -> std::unique_ptr<crossover<G>> {
          return std::make_unique<node_crossover>(s, p.at("probability").get<double>());
@@ -208,10 +208,10 @@ mutation_rates rates_from(const nlohmann::json& p) {
            return std::make_unique<gnp_mutation>(s, rates_from(p));
          }});
   };
-  add_mutation("gnp_mutation", "Connection, function and param mutation, each gene with rate Pm.",
+  add_mutation("gnp-mutation", "Connection, function and param mutation, each gene with rate Pm.",
                true, true);
-  add_mutation("connection_mutation", "Each connection redirected with rate Pm.", true, false);
-  add_mutation("function_mutation", "Each function (Q reset) and param changed with rate Pm.",
+  add_mutation("connection-mutation", "Each connection redirected with rate Pm.", true, false);
+  add_mutation("function-mutation", "Each function (Q reset) and param changed with rate Pm.",
                false, true);
   auto add_move = [](const char* id, const char* doc, single_gene_move::kind k) {
     mutation_registry<G>().add(
@@ -220,16 +220,16 @@ mutation_rates rates_from(const nlohmann::json& p) {
            return std::make_unique<single_gene_move>(s, k, p.at("param_sd").get<double>());
          }});
   };
-  add_move("single_connection", "Hill-climbing move: one connection redirected.",
+  add_move("single-connection", "Hill-climbing move: one connection redirected.",
            single_gene_move::kind::connection);
-  add_move("single_function", "Hill-climbing move: one sub-node gets another function.",
+  add_move("single-function", "Hill-climbing move: one sub-node gets another function.",
            single_gene_move::kind::function);
-  add_move("single_gene", "Hill-climbing move: one connection, function or param changed.",
+  add_move("single-gene", "Hill-climbing move: one connection, function or param changed.",
            single_gene_move::kind::any);
-  add_move("single_connection_or_function",
+  add_move("single-connection-or-function",
            "Hill-climbing move: one connection redirected or one sub-node's function changed.",
            single_gene_move::kind::structure);
-  register_standard_stages<G>(nlohmann::json{{"id", "single_connection_or_function"}});
+  register_standard_stages<G>(nlohmann::json{{"id", "single-connection-or-function"}});
   static const basic_experiment_kind<G> kind(default_pipeline());
   add_experiment_kind("gnp", &kind);
   return true;

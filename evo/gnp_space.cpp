@@ -9,10 +9,10 @@
 namespace gnp::evo {
 
 nlohmann::json gnp_space::default_library() {
-  return nlohmann::json::array({"ball_angle", "ball_distance", "wall_distance", "wall_angle",
-                                "heading", "forward_slow", "forward_medium", "forward_fast",
-                                "turn_left_small", "turn_left_large", "turn_right_small",
-                                "turn_right_large", "stop", "reverse"});
+  return nlohmann::json::array({"ball-angle", "ball-distance", "wall-distance", "wall-angle",
+                                "heading", "forward-slow", "forward-medium", "forward-fast",
+                                "turn-left-small", "turn-left-large", "turn-right-small",
+                                "turn-right-large", "stop", "reverse"});
 }
 
 const schema& gnp_space::param_schema() {

@@ -4,7 +4,7 @@
 //
 // Parameters:
 //   library             array of node-library entries; each is a node function id
-//                       ("ball_angle") or {"id", "params", "name", "count"}: `name` (default:
+//                       ("ball-angle") or {"id", "params", "name", "count"}: `name` (default:
 //                       the id) is what genomes store, `count` (default nodes_per_function) how
 //                       many nodes of a fresh genome have it as their first sub-node's function
 //   nodes_per_function  default count of an entry (3)

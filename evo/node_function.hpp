@@ -21,7 +21,7 @@
 // Adding a node function: derive from `node_function`, and register it from its source file:
 //
 //   [[maybe_unused]] const bool registered = [] {
-//     node_function_registry().add({"my_sensor", "what it measures", schema,
+//     node_function_registry().add({"my-sensor", "what it measures", schema,
 //         [](const nlohmann::json& p) -> node_function_ptr { return ...; }});
 //     return true;
 //   }();

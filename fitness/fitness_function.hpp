@@ -18,7 +18,7 @@
 // Adding one: derive, then register from the source file with a schema of its parameters:
 //
 //   [[maybe_unused]] const bool registered = [] {
-//     fitness_function_registry().add({"my_fitness", "what it rewards", schema,
+//     fitness_function_registry().add({"my-fitness", "what it rewards", schema,
 //         [](const nlohmann::json& p) -> fitness_function_ptr { return ...; }});
 //     return true;
 //   }();

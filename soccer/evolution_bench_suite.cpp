@@ -26,13 +26,13 @@ constexpr const char* k_fallback_config = R"({
              "learner": {"alpha": 0.1, "gamma": 0.9, "policy": {"kind": "epsilon_greedy",
              "schedule": {"kind": "constant", "start": 0.1}}}}},
   "problem": {"id": "soccer", "params": {"scenario": "random", "episodes": 4,
-              "episode": {"steps": 900}, "fitness": "ball_pursuit", "reward": "pursuit-progress"}},
+              "episode": {"steps": 900}, "fitness": "ball-pursuit", "reward": "pursuit-progress"}},
   "pipeline": [{"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},
     {"id": "select", "params": {"tournament_size": 6}},
     {"id": "vary", "params": {"elites": 1, "crossover_offspring": 120, "mutation_offspring": 179,
       "mutate_crossover_offspring": false,
-      "crossover": {"id": "gnp_crossover", "params": {"probability": 0.1}},
-      "mutation": {"id": "gnp_mutation", "params": {"connection_rate": 0.02,
+      "crossover": {"id": "gnp-crossover", "params": {"probability": 0.1}},
+      "mutation": {"id": "gnp-mutation", "params": {"connection_rate": 0.02,
                    "function_rate": 0.02, "param_rate": 0.02}}}}],
   "stop": {"generations": 50}, "checkpoint": {"keep_last": 3, "keep_every": 10}})";
 

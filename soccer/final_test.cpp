@@ -202,7 +202,7 @@ class soccer_test_step final : public after_run_step {
 
 [[maybe_unused]] const bool final_test_registered = [] {
   after_run_registry().add(
-      {"soccer_test",
+      {"soccer-test",
        "tests a soccer run's fittest individual and reference controllers on the same starts",
        test_schema(),
        [](const nlohmann::json& p) -> after_run_ptr {

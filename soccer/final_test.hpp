@@ -1,12 +1,12 @@
 #pragma once
-// The test of a finished soccer run (after-run step `soccer_test`): the fittest individual of the
+// The test of a finished soccer run (after-run step `soccer-test`): the fittest individual of the
 // newest checkpoint and any number of reference controllers on the test battery
 // (test_battery.hpp) with the run's seed as the test seed, scored by the run's own fitness
 // function in testing mode. The reference rows depend on the run's seed and problem only, not
 // on how long the run lasted; the `best` row is what `gnp eval RUN --top 1` and `gnp compare`
 // measure for the same individual.
 //
-//   "after_run": [{"id": "soccer_test", "params": {
+//   "after_run": [{"id": "soccer-test", "params": {
 //       "scenarios": ["test-set", "close-to-wall-1", ...],     default: these five
 //       "episodes": null,            null: a fixed scenario's distinct starts, else the problem's
 //       "references": [{"name": "fuzzy-rl", "controller": {...}}, ...]}}]

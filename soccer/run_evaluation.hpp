@@ -1,7 +1,7 @@
 #pragma once
 // `gnp eval RUN --top K`: the K fittest individuals of a run's newest checkpoint on one test
 // scenario, through the test battery (test_battery.hpp) with the run's seed as the test seed:
-// the fittest individual's row is exactly what the after-run test (`soccer_test`) and
+// the fittest individual's row is exactly what the after-run test (`soccer-test`) and
 // `gnp compare` measure for it on that scenario, whatever generation the run stopped at.
 
 #include <cstdint>

@@ -23,7 +23,7 @@ const schema& soccer_problem::param_schema() {
     t.any("episode", default_episode(), "episode options: steps, on_reach, reach_point, ...");
     t.integer("episodes", 3, 1, 100000, "episodes per evaluation");
     t.any("scenario", "random", "scenario of the starts: an id or {id, params}");
-    t.any("fitness", "ball_pursuit", "fitness function: an id or {id, params}");
+    t.any("fitness", "ball-pursuit", "fitness function: an id or {id, params}");
     t.any("reward", "pursuit-progress",
           "GNP-RL per-step reward: an id or {id, params}; null: none");
     t.add({"learning",

@@ -8,7 +8,7 @@
 //   episode    sim episode options (steps, on_reach, reach_point, ...; default 600 steps = 10 s)
 //   episodes   episodes per evaluation (E, default 3)
 //   scenario   the scenario starts are drawn from (default "random")
-//   fitness    the fitness function (default "ball_pursuit")
+//   fitness    the fitness function (default "ball-pursuit")
 //   reward     the per-step reward for GNP-RL (default "pursuit-progress", control/reward.hpp;
 //   null: none) learning   null: the genome space's setting; true/false overrides it (testing mode:
 //   false) epsilon    null: the space's; a number overrides it

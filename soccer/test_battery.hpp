@@ -1,5 +1,5 @@
 #pragma once
-// The test battery: how `gnp eval RUN`, the after-run step `soccer_test` and `gnp compare` test
+// The test battery: how `gnp eval RUN`, the after-run step `soccer-test` and `gnp compare` test
 // a controller, so that their numbers can be set side by side.
 //
 // For a test seed s (a run's seed; in `gnp compare`, the method-seed's seed), episode e of every

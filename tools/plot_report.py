@@ -11,7 +11,7 @@ Graphviz `dot` and a `gnp` binary, and are skipped without them. Figures:
       (trained methods: mean over the seeds, band = 95% confidence interval of the mean)
   evolution_best                          best fitness per generation (evolved methods, band)
   hill_climbing_top3                      mean fitness of the three fittest against evaluations,
-                                          each evolved method with a hill_climb stage beside the
+                                          each evolved method with a hill-climb stage beside the
                                           evolved method with the same genome and none
   traces                                  robot and ball paths of the first seed on the field,
                                           one row per method, one column per traced scenario
@@ -207,7 +207,7 @@ def evolution_figures(report, methods, out_dir, written):
     save(fig, out_dir, "evolution_best", written)
 
     def has_hill_climb(config):
-        return any((s.get("id") if isinstance(s, dict) else s) == "hill_climb"
+        return any((s.get("id") if isinstance(s, dict) else s) == "hill-climb"
                    for s in config.get("pipeline", []))
 
     # A method with hill-climbing beside those that differ from it in the pipeline only (the

@@ -41,7 +41,7 @@ void write_cbor(cbor_writer& w, const real_vector& g) {
 
 void from_json(const nlohmann::json& j, real_vector& g) {
   if (!j.is_object() || !j.contains("values") || !j.at("values").is_array())
-    throw input_error("values", "a real_vector genome needs an array 'values'");
+    throw input_error("values", "a real-vector genome needs an array 'values'");
   g.values.clear();
   for (std::size_t i = 0; i < j.at("values").size(); ++i) {
     const auto& v = j.at("values")[i];

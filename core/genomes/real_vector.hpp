@@ -22,7 +22,7 @@ class real_vector_space;
 
 struct real_vector {
   using space_type = real_vector_space;
-  static constexpr const char* kind_name = "real_vector";
+  static constexpr const char* kind_name = "real-vector";
 
   std::vector<double> values;
 

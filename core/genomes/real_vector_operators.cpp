@@ -161,7 +161,7 @@ nlohmann::json default_pipeline() {
        }});
   register_standard_stages<real_vector>();
   static const basic_experiment_kind<real_vector> kind(default_pipeline());
-  add_experiment_kind("real_vector", &kind);
+  add_experiment_kind("real-vector", &kind);
   return true;
 }();
 

@@ -21,7 +21,7 @@ double run_seconds(std::size_t islands, int generations, int cost_iterations) {
   const nlohmann::json raw = {
       {"seed", 1},
       {"population_size", 100},
-      {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 30}}}}},
+      {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 30}}}}},
       {"problem", {{"id", "rastrigin"}, {"params", {{"cost_iterations", cost_iterations}}}}},
       {"stop", {{"generations", generations}}},
       {"checkpoint", {{"keep_last", 3}, {"keep_every", 0}}},

@@ -1,5 +1,5 @@
 #pragma once
-// Stage `hill_climb`: local search on the best individuals after evaluation.
+// Stage `hill-climb`: local search on the best individuals after evaluation.
 //
 // Every `every` generations, for each of the `top_k` fittest individuals, `attempts` times:
 // apply one neighbour move (a registered mutation that changes a single gene), evaluate the

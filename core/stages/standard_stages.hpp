@@ -108,7 +108,7 @@ void register_standard_stages(const nlohmann::json& default_move = nullptr) {
              return p;
            }});
   reg.add(
-      {"hill_climb",
+      {"hill-climb",
        "Local search on the top individuals: single-gene moves kept only if fitness improves.",
        schema()
            .integer("top_k", 3, 1, std::nullopt, "how many of the fittest to improve")

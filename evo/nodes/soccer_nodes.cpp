@@ -118,13 +118,13 @@ void add_motion(const char* id, const char* doc, motion_node::kind k, const char
 
 [[maybe_unused]] const bool soccer_nodes_registered = [] {
   using S = sensor_judgment::sensor;
-  add_judgment("ball_angle", "angle to the ball, deg (5 branches: far right .. far left)",
+  add_judgment("ball-angle", "angle to the ball, deg (5 branches: far right .. far left)",
                S::ball_angle, {-60.0, -15.0, 15.0, 60.0});
-  add_judgment("ball_distance", "distance to the ball, m (near, middle, far)", S::ball_distance,
+  add_judgment("ball-distance", "distance to the ball, m (near, middle, far)", S::ball_distance,
                {0.15, 0.45});
-  add_judgment("wall_distance", "distance to the nearest wall, m (near, middle, far)",
+  add_judgment("wall-distance", "distance to the nearest wall, m (near, middle, far)",
                S::wall_distance, {0.08, 0.20});
-  add_judgment("wall_angle", "angle to the nearest wall, deg (5 branches)", S::wall_angle,
+  add_judgment("wall-angle", "angle to the nearest wall, deg (5 branches)", S::wall_angle,
                {-90.0, -30.0, 30.0, 90.0});
   add_judgment("heading",
                "absolute heading: east, north, west, south (measured as (heading + 45) mod 360)",
@@ -132,17 +132,17 @@ void add_motion(const char* id, const char* doc, motion_node::kind k, const char
   using K = motion_node::kind;
   const char* speed_doc = "nominal forward speed, m/s (the param gene scales it by 0.75..1.25)";
   const char* turn_doc = "nominal heading change per step, deg, CCW + (scaled by 0.75..1.25)";
-  add_motion("forward_slow", "straight ahead, slowly", K::forward, "speed_mps", 0.2, speed_doc);
-  add_motion("forward_medium", "straight ahead, medium speed", K::forward, "speed_mps", 0.5,
+  add_motion("forward-slow", "straight ahead, slowly", K::forward, "speed_mps", 0.2, speed_doc);
+  add_motion("forward-medium", "straight ahead, medium speed", K::forward, "speed_mps", 0.5,
              speed_doc);
-  add_motion("forward_fast", "straight ahead, fast", K::forward, "speed_mps", 0.9, speed_doc);
-  add_motion("turn_left_small", "turn left a little, keeping the speed", K::turn, "steer_deg", 4.0,
+  add_motion("forward-fast", "straight ahead, fast", K::forward, "speed_mps", 0.9, speed_doc);
+  add_motion("turn-left-small", "turn left a little, keeping the speed", K::turn, "steer_deg", 4.0,
              turn_doc);
-  add_motion("turn_left_large", "turn left a lot, keeping the speed", K::turn, "steer_deg", 12.0,
+  add_motion("turn-left-large", "turn left a lot, keeping the speed", K::turn, "steer_deg", 12.0,
              turn_doc);
-  add_motion("turn_right_small", "turn right a little, keeping the speed", K::turn, "steer_deg",
+  add_motion("turn-right-small", "turn right a little, keeping the speed", K::turn, "steer_deg",
              -4.0, turn_doc);
-  add_motion("turn_right_large", "turn right a lot, keeping the speed", K::turn, "steer_deg", -12.0,
+  add_motion("turn-right-large", "turn right a lot, keeping the speed", K::turn, "steer_deg", -12.0,
              turn_doc);
   add_motion("stop", "stop both wheels", K::stop, "", 0.0, "");
   add_motion("reverse", "straight back", K::forward, "speed_mps", -0.3, speed_doc);

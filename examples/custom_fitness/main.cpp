@@ -50,11 +50,11 @@ double mean_score(gnp::fitness::fitness_function& f, const char* controller, int
 
 int main() {
   const auto& registry = gnp::fitness::fitness_function_registry();
-  if (registry.find("time_near_ball") == nullptr) {
+  if (registry.find("time-near-ball") == nullptr) {
     std::fprintf(stderr, "time_near_ball is not registered\n");
     return 1;
   }
-  const nlohmann::json spec = {{"id", "time_near_ball"}, {"params", {{"radius_m", 0.2}}}};
+  const nlohmann::json spec = {{"id", "time-near-ball"}, {"params", {{"radius_m", 0.2}}}};
   std::printf("resolved: %s\n", registry.resolve(spec, "fitness").dump().c_str());
   auto f = registry.create(spec, "fitness");
   const double chasing = mean_score(*f, "pursue", 5);
@@ -63,7 +63,7 @@ int main() {
   bool ok =
       std::isfinite(chasing) && chasing > 0.0 && chasing <= 1.0 && idle >= 0.0 && chasing > idle;
   try {
-    registry.create({{"id", "time_near_ball"}, {"params", {{"radius", 0.2}}}}, "fitness");
+    registry.create({{"id", "time-near-ball"}, {"params", {{"radius", 0.2}}}}, "fitness");
     std::fprintf(stderr, "a misspelt parameter was accepted\n");
     ok = false;
   } catch (const gnp::input_error& e) {

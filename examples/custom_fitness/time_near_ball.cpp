@@ -29,7 +29,7 @@ namespace {
 // Runs when the program loads: the id is then known to configs, `gnp list` and the registry.
 [[maybe_unused]] const bool time_near_ball_registered = [] {
   gnp::fitness::fitness_function_registry().add(
-      {"time_near_ball", "fraction of the steps with the ball within radius_m of the robot",
+      {"time-near-ball", "fraction of the steps with the ball within radius_m of the robot",
        gnp::schema().number("radius_m", 0.15, 1e-9, std::nullopt,
                             "robot centre to ball centre under which the ball is near, m"),
        [](const nlohmann::json& p) -> gnp::fitness::fitness_function_ptr {

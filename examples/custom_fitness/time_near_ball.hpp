@@ -1,5 +1,5 @@
 #pragma once
-// `time_near_ball`: an example fitness function written outside the framework. It scores the
+// `time-near-ball`: an example fitness function written outside the framework. It scores the
 // fraction of the episode's steps that end with the ball centre within `radius_m` of the robot
 // centre (score in [0, 1]; 0 for an episode with no steps). Objectives: near_fraction (the
 // score; NaN without steps) and time_near_s (the time those steps last, s).

@@ -14,7 +14,7 @@ gnp::sim::observation at(double t, double ball_distance_m) {
 
 TEST(TimeNearBall, ScoresTheFractionOfStepsNearTheBall) {
   auto f = gnp::fitness::fitness_function_registry().create(
-      {{"id", "time_near_ball"}, {"params", {{"radius_m", 0.1}}}}, "fitness");
+      {{"id", "time-near-ball"}, {"params", {{"radius_m", 0.1}}}}, "fitness");
   f->begin();
   f->observe(at(0.0, 0.5), {}, at(0.5, 0.3));
   f->observe(at(0.5, 0.3), {}, at(1.0, 0.09));

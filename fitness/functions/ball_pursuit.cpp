@@ -40,7 +40,7 @@ namespace {
 [[maybe_unused]] const bool ball_pursuit_registered = [] {
   const ball_pursuit_weights d;
   fitness_function_registry().add(
-      {"ball_pursuit", "balls reached, time to reach and mean |angle to ball|",
+      {"ball-pursuit", "balls reached, time to reach and mean |angle to ball|",
        schema()
            .number("w_balls", d.balls, 0.0, std::nullopt, "weight per ball reached")
            .number("w_angle", d.angle, 0.0, std::nullopt, "weight of 1 - mean |angle| / 180")

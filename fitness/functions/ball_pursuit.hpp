@@ -1,5 +1,5 @@
 #pragma once
-// `ball_pursuit`: scores chasing the ball from what happens each step.
+// `ball-pursuit`: scores chasing the ball from what happens each step.
 //
 //   score = w_balls * balls_reached
 //         + w_angle * (1 - mean |ball angle| / 180)

@@ -1,5 +1,5 @@
 #pragma once
-// `ball_pursuit_fuzzy`: ball pursuit scored by a fuzzy rule base, a preset of `fuzzy_rules`
+// `ball-pursuit-fuzzy`: ball pursuit scored by a fuzzy rule base, a preset of `fuzzy-rules`
 // (fuzzy_rules.hpp) with the same parameters and these defaults:
 //
 //   file         configs/fuzzy/fitness_pursuit.fll (Takagi-Sugeno, per-step score in [0, 1])

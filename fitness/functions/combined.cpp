@@ -1,5 +1,6 @@
 #include "fitness/functions/combined.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -81,9 +82,9 @@ namespace {
 
 nlohmann::json default_parts() {
   return nlohmann::json::array({
-      {{"fitness", "ball_pursuit_fuzzy"}, {"weight", 1.0}, {"name", "pursuit"}},
-      {{"fitness", "wall_avoidance"}, {"weight", 1.0}, {"name", "walls"}},
-      {{"fitness", "speed_control"}, {"weight", 0.5}, {"name", "speed"}},
+      {{"fitness", "ball-pursuit-fuzzy"}, {"weight", 1.0}, {"name", "pursuit"}},
+      {{"fitness", "wall-avoidance"}, {"weight", 1.0}, {"name", "walls"}},
+      {{"fitness", "speed-control"}, {"weight", 0.5}, {"name", "speed"}},
   });
 }
 
@@ -100,7 +101,8 @@ const schema& part_schema() {
            true,
            false});
     t.number("weight", 1.0, std::nullopt, std::nullopt, "weight of the part's score");
-    t.string("name", "", {}, "objective name of the part's score; empty: the fitness id");
+    t.string("name", "", {},
+             "objective name of the part's score; empty: the fitness id with '_' for '-'");
     return t;
   }();
   return s;
@@ -131,7 +133,13 @@ nlohmann::json refine(nlohmann::json p, const std::string& path) {
     nlohmann::json part = part_schema().resolve(given[i], at);
     part["fitness"] =
         fitness_function_registry().resolve(part.at("fitness"), join_path(at, "fitness"));
-    if (part.at("name").get<std::string>().empty()) part["name"] = part["fitness"].at("id");
+    if (part.at("name").get<std::string>().empty()) {
+      // Part names are FLL variables of a fuzzy combination, so identifiers: the id's words
+      // joined by '_' (`wall-avoidance` names its part `wall_avoidance`).
+      std::string id = part["fitness"].at("id").get<std::string>();
+      std::replace(id.begin(), id.end(), '-', '_');
+      part["name"] = id;
+    }
     const std::string name = part.at("name").get<std::string>();
     if (!is_identifier(name))
       throw input_error(

@@ -4,10 +4,10 @@
 //
 //   "fitness": {"id": "combined", "params": {
 //       "mode": "weighted",                       // or "fuzzy"
-//       "parts": [{"fitness": "ball_pursuit_fuzzy", "weight": 1, "name": "pursuit"},
-//                 {"fitness": {"id": "wall_avoidance", "params": {"close_m": 0.04}},
+//       "parts": [{"fitness": "ball-pursuit-fuzzy", "weight": 1, "name": "pursuit"},
+//                 {"fitness": {"id": "wall-avoidance", "params": {"close_m": 0.04}},
 //                  "weight": 1, "name": "walls"},
-//                 {"fitness": "speed_control", "weight": 0.5, "name": "speed"}],
+//                 {"fitness": "speed-control", "weight": 0.5, "name": "speed"}],
 //       "file": "configs/fuzzy/fitness_combined.fll", "output": "score"}}   // fuzzy mode only
 //
 // With part scores s_i and weights w_i:

@@ -177,9 +177,9 @@ fitness_function_registry_entry fuzzy_rules_entry(std::string id, std::string do
 namespace {
 [[maybe_unused]] const bool fuzzy_rules_registered = [] {
   fitness_function_registry().add(fuzzy_rules_entry(
-      "fuzzy_rules",
+      "fuzzy-rules",
       "per-step score from a fuzzy rule base over chosen step features, averaged, plus a bonus "
-      "per ball reached (defaults: those of ball_pursuit_fuzzy)",
+      "per ball reached (defaults: those of ball-pursuit-fuzzy)",
       ball_pursuit_fuzzy_defaults()));
   return true;
 }();

@@ -1,5 +1,5 @@
 #pragma once
-// `fuzzy_rules`: a fitness function defined by a fuzzy rule base, so a new one needs only a
+// `fuzzy-rules`: a fitness function defined by a fuzzy rule base, so a new one needs only a
 // config and an FLL file.
 //
 // Each step, every input variable of the FLL system receives one per-step feature (the fixed
@@ -20,7 +20,7 @@
 // Parameters: `file` (FLL or JSON system; shipped `configs/fuzzy/*.fll` paths work from any
 // directory), `inputs` (object: input variable name -> feature name; every input variable must
 // be mapped), `output` (output variable name), `reach_bonus` (per ball reached), `close_m` (the
-// clearance of the `close_to_wall` feature). The defaults are those of `ball_pursuit_fuzzy`
+// clearance of the `close_to_wall` feature). The defaults are those of `ball-pursuit-fuzzy`
 // (ball_pursuit_fuzzy.hpp). Errors name the field: `inputs.angle: unknown feature 'angel'; ...`.
 //
 // The compiled system is shared (immutable) between clones; each clone owns its engine state,
@@ -57,7 +57,7 @@ fuzzy_rules_options fuzzy_rules_options_from_json(const nlohmann::json& params);
 using fitness_function_registry_entry = gnp::registry<fitness_function_ptr>::entry;
 
 /// The registry entry of a fuzzy-rule fitness function called `id` with these defaults: how
-/// presets such as `ball_pursuit_fuzzy` register. Resolving its parameters already loads the
+/// presets such as `ball-pursuit-fuzzy` register. Resolving its parameters already loads the
 /// system and checks the mapping, so a bad file is reported by `gnp config validate`.
 fitness_function_registry_entry fuzzy_rules_entry(std::string id, std::string doc,
                                                   const fuzzy_rules_options& defaults);

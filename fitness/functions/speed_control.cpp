@@ -61,7 +61,7 @@ namespace {
 [[maybe_unused]] const bool speed_control_registered = [] {
   const speed_control_params d;
   fitness_function_registry().add(
-      {"speed_control",
+      {"speed-control",
        "holding a useful forward speed; stopping, reversing and dithering are penalised",
        schema()
            .number("target_mps", d.target_mps, 1e-9, std::nullopt,

@@ -1,5 +1,5 @@
 #pragma once
-// `speed_control`: rewards holding a useful forward speed; penalises stopping, reversing and
+// `speed-control`: rewards holding a useful forward speed; penalises stopping, reversing and
 // dithering (frequent sign changes of the forward speed or of the turn). Score in [0, 1]:
 //
 //   score = C * (1 - reverse_weight * F_rev) / (1 + dither_weight * D)

@@ -1,6 +1,6 @@
 #pragma once
 // Per-step features: the fixed, documented set of numbers a config-defined fuzzy fitness function
-// (`fuzzy_rules`, `ball_pursuit_fuzzy`) may feed to its rule base, each computed from one step
+// (`fuzzy-rules`, `ball-pursuit-fuzzy`) may feed to its rule base, each computed from one step
 // (`before` and `after`) without allocating.
 //
 //   name                    value                                                    unit

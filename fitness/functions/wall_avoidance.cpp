@@ -41,7 +41,7 @@ namespace {
 [[maybe_unused]] const bool wall_avoidance_registered = [] {
   const wall_avoidance_params d;
   fitness_function_registry().add(
-      {"wall_avoidance", "1 for keeping clear of the walls, lowered by contacts and time close",
+      {"wall-avoidance", "1 for keeping clear of the walls, lowered by contacts and time close",
        schema()
            .number("close_m", d.close_m, 1e-9, std::nullopt,
                    "robot body closer than this to a wall counts as close, m")

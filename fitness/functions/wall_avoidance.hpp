@@ -1,5 +1,5 @@
 #pragma once
-// `wall_avoidance`: penalises touching walls and time spent close to them; score in [0, 1].
+// `wall-avoidance`: penalises touching walls and time spent close to them; score in [0, 1].
 //
 //   score = (1 - (w_close * f_close + w_contact * f_contact) / (w_close + w_contact))
 //         / (1 + contact_penalty * contacts)

@@ -15,7 +15,11 @@ mk negrate 'c["pipeline"][4]["params"]["crossover"]["params"]["probability"] = -
 expect_bad_input "pipeline[4].params.crossover.params.probability: must be >= 0, got -0.1" \
   "$GNP" run --config negrate.json --out x
 mk unknownfit 'c["problem"] = {"id": "rastrign"}'
-expect_bad_input "problem.id: unknown problem (real_vector) 'rastrign'" "$GNP" run --config unknownfit.json --out x
+expect_bad_input "problem.id: unknown problem (real-vector) 'rastrign'" "$GNP" run --config unknownfit.json --out x
+# Ids of earlier versions written in snake case are refused, naming the kebab-case id.
+mk snakegenome 'c["genome"]["id"] = "real_vector"'
+expect_bad_input "snakegenome.json: genome.id: unknown genome kind 'real_vector'; did you mean 'real-vector'?" \
+  "$GNP" run --config snakegenome.json --out x
 mk wrongtype 'c["seed"] = "one"'
 expect_bad_input "seed: must be an integer, got string" "$GNP" run --config wrongtype.json --out x
 mk typo 'c["stop"]["generatons"] = 5'

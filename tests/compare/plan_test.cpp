@@ -18,12 +18,12 @@ struct Plan : ::testing::Test {
     fs::create_directories(dir);
     write_file_atomic(dir / "evolve.json", R"({
       "seed": 1, "population_size": 300,
-      "genome": {"id": "gnp", "params": {"library": ["ball_angle",
+      "genome": {"id": "gnp", "params": {"library": ["ball-angle",
         {"id": "controller", "name": "n", "params": {"controller": {"id": "trained",
           "params": {"train": {"steps": 120000}}}}}]}},
       "problem": {"id": "soccer", "params": {"episodes": 6}},
       "stop": {"generations": 100000, "max_evaluations": 16500},
-      "after_run": [{"id": "soccer_test"}]})");
+      "after_run": [{"id": "soccer-test"}]})");
     write_file_atomic(dir / "train.json", R"({"steps": 120000, "seed": 4})");
   }
   void TearDown() override { fs::remove_all(dir); }

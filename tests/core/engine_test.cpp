@@ -45,7 +45,7 @@ class failing_problem final : public problem<real_vector> {
 nlohmann::json config(const std::string& problem, int generations) {
   return {{"seed", 5},
           {"population_size", 40},
-          {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 6}}}}},
+          {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 6}}}}},
           {"problem", problem},
           {"stop", {{"generations", generations}}},
           // Every generation written, so that runs compare file for file (coalescing is tested
@@ -105,7 +105,7 @@ nlohmann::json climbing(int generations) {
   auto c = config("rastrigin", generations);
   c["pipeline"] = nlohmann::json::parse(R"([
     {"id": "evaluate"},
-    {"id": "hill_climb", "params": {"top_k": 2, "attempts": 4, "move": "gaussian", "genes": "used"}},
+    {"id": "hill-climb", "params": {"top_k": 2, "attempts": 4, "move": "gaussian", "genes": "used"}},
     {"id": "log"}, {"id": "checkpoint"}, {"id": "select"},
     {"id": "vary", "params": {"crossover": "sbx", "mutation": "gaussian"}}])");
   return c;

@@ -9,7 +9,7 @@ namespace {
 
 nlohmann::json base() {
   return {{"population_size", 10},
-          {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 3}}}}},
+          {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 3}}}}},
           {"problem", "sphere"}};
 }
 
@@ -43,7 +43,7 @@ TEST(Experiment, BadConfigsNameTheField) {
   EXPECT_EQ(error_of(c), "pipeline[4].params.mutation.params.sigma: must be >= 0, got -1");
   c = base();
   c["problem"] = "spherez";
-  EXPECT_EQ(error_of(c).rfind("problem.id: unknown problem (real_vector) 'spherez'; known:", 0),
+  EXPECT_EQ(error_of(c).rfind("problem.id: unknown problem (real-vector) 'spherez'; known:", 0),
             0U);
   c = base();
   c["stop"] = {{"generations", "ten"}};
@@ -85,7 +85,7 @@ TEST(Experiment, MovesOnUsedGenesNeedAnEvaluationBeforeThemInTheSameGeneration) 
     c["pipeline"] = nlohmann::json::parse("[" + stages + "," + vary + "]");
     return c;
   };
-  const std::string climb = R"({"id":"hill_climb","params":{"move":"gaussian","genes":"used"}})";
+  const std::string climb = R"({"id":"hill-climb","params":{"move":"gaussian","genes":"used"}})";
   EXPECT_EQ(error_of(pipeline(R"({"id":"evaluate"},{"id":"checkpoint"},)" + climb +
                               R"(,{"id":"select"})")),
             "pipeline[2].params.genes: 'used' needs an evaluate stage before it with no "
@@ -101,7 +101,7 @@ TEST(Experiment, MovesOnUsedGenesNeedAnEvaluationBeforeThemInTheSameGeneration) 
   // All genes (the default) may follow anything.
   EXPECT_EQ(
       error_of(pipeline(R"({"id":"evaluate"},{"id":"checkpoint"},)"
-                        R"({"id":"hill_climb","params":{"move":"gaussian"}},{"id":"select"})")),
+                        R"({"id":"hill-climb","params":{"move":"gaussian"}},{"id":"select"})")),
       "");
 }
 

@@ -17,8 +17,8 @@ using namespace test;
 
 gnp_genome small() {
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball_distance", {2, 3, 2})}),
-             node(node_type::processing, 5, {sub("forward_fast", {1}, 0.25, 0.3)}),
+  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball-distance", {2, 3, 2})}),
+             node(node_type::processing, 5, {sub("forward-fast", {1}, 0.25, 0.3)}),
              node(node_type::processing, 5, {sub("stop", {1}), sub("reverse", {2}, -1.5)})};
   return g;
 }
@@ -70,8 +70,8 @@ TEST(GnpGenome, CompactFormIsStable) {
   // Stored once: a change of the encoding must be a deliberate, visible diff.
   EXPECT_EQ(nlohmann::json(small()).dump(),
             R"({"nodes":[["start",0,[["start",0.5,0.0,[1]]]],)"
-            R"(["judgment",1,[["ball_distance",0.5,0.0,[2,3,2]]]],)"
-            R"(["processing",5,[["forward_fast",0.3,0.25,[1]]]],)"
+            R"(["judgment",1,[["ball-distance",0.5,0.0,[2,3,2]]]],)"
+            R"(["processing",5,[["forward-fast",0.3,0.25,[1]]]],)"
             R"(["processing",5,[["stop",0.5,0.0,[1]],["reverse",0.5,-1.5,[2]]]]]})");
 }
 
@@ -158,7 +158,7 @@ TEST(GnpGenome, ReadsTheEarlierKeyedForm) {
 TEST(GnpGenome, HashIsStableAndContentSensitive) {
   const gnp_genome g = small();
   // Stored once from this implementation: the hash must not change between builds.
-  EXPECT_EQ(genome_hash(g), 10340816982691267455ULL);
+  EXPECT_EQ(genome_hash(g), 4764487364254032342ULL);
   gnp_genome h = g;
   EXPECT_EQ(genome_hash(h), genome_hash(g));
   h.nodes[2].subs[0].q = 0.5;

@@ -14,11 +14,11 @@ using namespace test;
 
 // Stored once from this implementation. A change of these values changes every run's results
 // and must be a deliberate, reviewed change.
-constexpr std::uint64_t k_golden_crossover = 16723378091584690054ULL;
-constexpr std::uint64_t k_golden_mutation = 3604101852521821290ULL;
-constexpr std::uint64_t k_golden_connection_move = 8574537780641666967ULL;
-constexpr std::uint64_t k_golden_function_move = 10422220929991125465ULL;
-constexpr std::uint64_t k_golden_gene_move = 4065687511508110633ULL;
+constexpr std::uint64_t k_golden_crossover = 2550551942891490380ULL;
+constexpr std::uint64_t k_golden_mutation = 9747292100619077736ULL;
+constexpr std::uint64_t k_golden_connection_move = 1439608540281951409ULL;
+constexpr std::uint64_t k_golden_function_move = 5914063062242979207ULL;
+constexpr std::uint64_t k_golden_gene_move = 17430359078270048783ULL;
 
 // FNV-1a over a genome's content as the stored values were taken with, written out here so that
 // they check the operators alone, whatever genome_hash becomes.
@@ -263,9 +263,9 @@ TEST(GnpOperators, MovesWithinNoRecordAreTheUnconfinedMoves) {
 
 TEST(GnpOperators, AreRegisteredForTheGnpKind) {
   const gnp_space& s = space();
-  EXPECT_NO_THROW(crossover_registry<gnp_genome>().create("gnp_crossover", "x", s));
-  for (const char* id : {"gnp_mutation", "connection_mutation", "function_mutation",
-                         "single_connection", "single_function", "single_gene"})
+  EXPECT_NO_THROW(crossover_registry<gnp_genome>().create("gnp-crossover", "x", s));
+  for (const char* id : {"gnp-mutation", "connection-mutation", "function-mutation",
+                         "single-connection", "single-function", "single-gene"})
     EXPECT_NO_THROW(mutation_registry<gnp_genome>().create(id, "m", s)) << id;
 }
 

@@ -34,17 +34,17 @@ namespace {
 using namespace test;
 
 const char* k_library = R"({"library": [
-    {"id": "ball_angle", "count": 1}, {"id": "forward_fast", "count": 1},
-    {"id": "turn_left_large", "count": 1}, {"id": "turn_right_large", "count": 1},
-    {"id": "stop", "count": 1}, {"id": "ball_distance", "count": 1}]})";
+    {"id": "ball-angle", "count": 1}, {"id": "forward-fast", "count": 1},
+    {"id": "turn-left-large", "count": 1}, {"id": "turn-right-large", "count": 1},
+    {"id": "stop", "count": 1}, {"id": "ball-distance", "count": 1}]})";
 
 /// Steers towards the ball: right -> turn right, ahead -> forward, left -> turn left.
 gnp_genome steering() {
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball_angle", {4, 4, 2, 3, 3})}),
-             node(node_type::processing, 5, {sub("forward_fast", {1}, 0.0, 0.5)}),
-             node(node_type::processing, 5, {sub("turn_left_large", {1}, 0.0, 0.5)}),
-             node(node_type::processing, 5, {sub("turn_right_large", {1}, 0.0, 0.5)})};
+  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball-angle", {4, 4, 2, 3, 3})}),
+             node(node_type::processing, 5, {sub("forward-fast", {1}, 0.0, 0.5)}),
+             node(node_type::processing, 5, {sub("turn-left-large", {1}, 0.0, 0.5)}),
+             node(node_type::processing, 5, {sub("turn-right-large", {1}, 0.0, 0.5)})};
   return g;
 }
 
@@ -95,8 +95,8 @@ TEST(GnpProgram, TheNextStepResumesWhereTheLastStopped) {
 TEST(GnpProgram, ALargerBudgetRunsSeveralNodesAndTurnsKeepTheSpeed) {
   gnp_space s(params_with(R"({"step_budget": 10})"));
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::processing, 5, {sub("forward_fast", {2}, 0.0, 0.5)}),
-             node(node_type::processing, 5, {sub("turn_left_large", {3}, 0.0, 0.5)}),
+  g.nodes = {start(1), node(node_type::processing, 5, {sub("forward-fast", {2}, 0.0, 0.5)}),
+             node(node_type::processing, 5, {sub("turn-left-large", {3}, 0.0, 0.5)}),
              node(node_type::processing, 5, {sub("stop", {1})})};
   gnp_program p(s, g);
   p.reset({});
@@ -137,8 +137,8 @@ TEST(GnpProgram, ForwardsLearningToTheNodeFunctionsThatLearn) {
 TEST(GnpProgram, TheGuardEndsEndlessJudgmentLoops) {
   gnp_space s(params_with(R"({"judgment_time": 0, "max_nodes_per_step": 10})"));
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::judgment, 0, {sub("ball_angle", {2, 2, 2, 2, 2})}),
-             node(node_type::judgment, 0, {sub("ball_distance", {1, 1, 1})}),
+  g.nodes = {start(1), node(node_type::judgment, 0, {sub("ball-angle", {2, 2, 2, 2, 2})}),
+             node(node_type::judgment, 0, {sub("ball-distance", {1, 1, 1})}),
              node(node_type::processing, 5, {sub("stop", {1})})};
   gnp_program p(s, g);
   p.reset({});
@@ -152,13 +152,13 @@ TEST(GnpProgram, TheGuardEndsEndlessJudgmentLoops) {
 gnp_genome two_choices() {
   gnp_genome g;
   g.nodes = {
-      start(1), node(node_type::judgment, 1, {sub("ball_distance", {2, 2, 2}, 0.0)}),
-      node(node_type::processing, 5, {sub("forward_fast", {1}, 1.0, 0.5), sub("stop", {1}, 0.0)})};
+      start(1), node(node_type::judgment, 1, {sub("ball-distance", {2, 2, 2}, 0.0)}),
+      node(node_type::processing, 5, {sub("forward-fast", {1}, 1.0, 0.5), sub("stop", {1}, 0.0)})};
   return g;
 }
 
-const char* k_two = R"({"library": [{"id": "ball_distance", "count": 1},
-    {"id": "forward_fast", "count": 1}, {"id": "stop", "count": 0}], "sub_nodes": 2})";
+const char* k_two = R"({"library": [{"id": "ball-distance", "count": 1},
+    {"id": "forward-fast", "count": 1}, {"id": "stop", "count": 0}], "sub_nodes": 2})";
 
 TEST(GnpProgram, GreedyChoiceFollowsTheQValues) {
   gnp_space s(nlohmann::json::parse(k_two));

@@ -25,9 +25,9 @@ TEST(GnpSpace, DefaultsGiveTheSoccerLibrary) {
   EXPECT_EQ(s.node_count(), 1 + 14 * 3u);
   EXPECT_EQ(s.functions_of(node_type::judgment).size(), 5u);
   EXPECT_EQ(s.functions_of(node_type::processing).size(), 9u);
-  EXPECT_EQ(s.find("ball_angle")->branches, 5);
+  EXPECT_EQ(s.find("ball-angle")->branches, 5);
   EXPECT_EQ(s.find("heading")->branches, 4);
-  EXPECT_EQ(s.find("wall_distance")->branches, 3);
+  EXPECT_EQ(s.find("wall-distance")->branches, 3);
   EXPECT_EQ(s.execution().step_budget, 5u);
   EXPECT_EQ(s.time_delay(node_type::processing), 5u);
   EXPECT_FALSE(s.rl().learning);
@@ -46,8 +46,8 @@ TEST(GnpSpace, TheEarlierFlatGnpRlKeysReadAsTheLearnerTheyMean) {
 }
 
 TEST(GnpSpace, RandomGenomesAreValidAndFollowTheCounts) {
-  const gnp_space s = space_from(R"({"library": [{"id": "ball_angle", "count": 2},
-      "forward_fast", {"id": "controller", "name": "pursuer", "count": 1}],
+  const gnp_space s = space_from(R"({"library": [{"id": "ball-angle", "count": 2},
+      "forward-fast", {"id": "controller", "name": "pursuer", "count": 1}],
       "nodes_per_function": 4, "sub_nodes": 3, "learner": {"initial_q": 0.25}})");
   EXPECT_EQ(s.node_count(), 1 + 2 + 4 + 1u);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
@@ -55,8 +55,8 @@ TEST(GnpSpace, RandomGenomesAreValidAndFollowTheCounts) {
     const gnp_genome g = s.random(r);
     EXPECT_NO_THROW(s.validate(g));
     ASSERT_EQ(g.size(), s.node_count());
-    EXPECT_EQ(g.nodes[1].subs[0].function, "ball_angle");
-    EXPECT_EQ(g.nodes[3].subs[0].function, "forward_fast");
+    EXPECT_EQ(g.nodes[1].subs[0].function, "ball-angle");
+    EXPECT_EQ(g.nodes[3].subs[0].function, "forward-fast");
     EXPECT_EQ(g.nodes[7].subs[0].function, "pursuer");
     EXPECT_EQ(g.nodes[7].type, node_type::processing);
     for (std::size_t i = 1; i < g.size(); ++i) {
@@ -70,7 +70,7 @@ TEST(GnpSpace, RandomGenomesAreValidAndFollowTheCounts) {
 }
 
 TEST(GnpSpace, RandomConnectionsAvoidSelfAndStart) {
-  const gnp_space s = space_from(R"({"library": ["ball_angle", "stop"], "nodes_per_function": 2})");
+  const gnp_space s = space_from(R"({"library": ["ball-angle", "stop"], "nodes_per_function": 2})");
   rng r(3);
   std::vector<int> seen(s.node_count(), 0);
   for (int k = 0; k < 4000; ++k)
@@ -82,32 +82,32 @@ TEST(GnpSpace, RandomConnectionsAvoidSelfAndStart) {
 }
 
 TEST(GnpSpace, ValidateChecksTheLibrary) {
-  const gnp_space s = space_from(R"({"library": ["ball_distance", "stop", "ball_angle"],
+  const gnp_space s = space_from(R"({"library": ["ball-distance", "stop", "ball-angle"],
                                      "nodes_per_function": 1})");
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball_distance", {2, 3, 2})}),
+  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball-distance", {2, 3, 2})}),
              node(node_type::processing, 5, {sub("stop", {1})}),
-             node(node_type::judgment, 1, {sub("ball_angle", {1, 2, 1, 2, 1})})};
+             node(node_type::judgment, 1, {sub("ball-angle", {1, 2, 1, 2, 1})})};
   EXPECT_NO_THROW(s.validate(g));
   auto bad = g;
   bad.nodes[2].subs[0].function = "fly";
   EXPECT_THROW(s.validate(bad), input_error);
   try {
     bad = g;
-    bad.nodes[3].subs[0].function = "ball_distance";
+    bad.nodes[3].subs[0].function = "ball-distance";
     s.validate(bad);
     FAIL();
   } catch (const input_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "nodes[3].subs[0].connections: 'ball_distance' has 3 branches, got 5 connections");
+              "nodes[3].subs[0].connections: 'ball-distance' has 3 branches, got 5 connections");
   }
   try {
     bad = g;
-    bad.nodes[2].subs[0].function = "ball_distance";
+    bad.nodes[2].subs[0].function = "ball-distance";
     s.validate(bad);
     FAIL();
   } catch (const input_error& e) {
-    EXPECT_NE(std::string(e.what()).find("nodes[2].subs[0].function: 'ball_distance' is a "
+    EXPECT_NE(std::string(e.what()).find("nodes[2].subs[0].function: 'ball-distance' is a "
                                          "judgment function in a processing node"),
               std::string::npos);
   }
@@ -116,7 +116,7 @@ TEST(GnpSpace, ValidateChecksTheLibrary) {
 TEST(GnpSpace, RejectsBadParameters) {
   EXPECT_NE(error_of(R"({"library": ["fly"]})").find("library[0].id: unknown node function 'fly'"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"library": ["ball_angle"]})").find("needs at least one processing"),
+  EXPECT_NE(error_of(R"({"library": ["ball-angle"]})").find("needs at least one processing"),
             std::string::npos);
   EXPECT_NE(error_of(R"({"library": ["stop", "stop"]})").find("library[1].name: 'stop' is used"),
             std::string::npos);
@@ -132,14 +132,14 @@ TEST(GnpSpace, RejectsBadParameters) {
             std::string::npos);
   EXPECT_NE(error_of(R"({"epsilon": 2})").find("epsilon: must be a number in [0, 1]"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"library": [{"id": "ball_angle", "params": {"thresholds": [3, 1]}},
+  EXPECT_NE(error_of(R"({"library": [{"id": "ball-angle", "params": {"thresholds": [3, 1]}},
                                      "stop"]})")
                 .find("library[0].params.thresholds[1]: thresholds must be strictly ascending"),
             std::string::npos);
   EXPECT_NE(error_of(R"({"library": [{"id": "stop", "count": 1}]})").find("at least 2 are needed"),
             std::string::npos);
   // Validates, but could never act: refused.
-  EXPECT_EQ(error_of(R"({"library": ["ball_angle", {"id": "stop", "count": 0}]})"),
+  EXPECT_EQ(error_of(R"({"library": ["ball-angle", {"id": "stop", "count": 0}]})"),
             "library: gives no processing node: every processing function has count 0");
 }
 

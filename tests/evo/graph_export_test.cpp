@@ -11,8 +11,8 @@ using namespace test;
 
 gnp_genome graph() {
   gnp_genome g;
-  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball_distance", {2, 3, 2})}),
-             node(node_type::processing, 5, {sub("forward_fast", {1})}),
+  g.nodes = {start(1), node(node_type::judgment, 1, {sub("ball-distance", {2, 3, 2})}),
+             node(node_type::processing, 5, {sub("forward-fast", {1})}),
              node(node_type::processing, 5, {sub("stop", {1})}),
              node(node_type::processing, 5, {sub("reverse", {2})})};
   return g;
@@ -39,7 +39,7 @@ TEST(GraphExport, DotHasEveryNodeAndEdge) {
   const visit_counts v{{1, 10, 9, 0, 0}, {1, 10, 9, 0, 0}};
   const std::string dot = to_dot(graph(), &v);
   EXPECT_EQ(dot.rfind("digraph gnp {", 0), 0u);
-  EXPECT_NE(dot.find("n1 [shape=diamond, label=\"1: ball_distance p=0.5 (10)\\nvisits 10\"]"),
+  EXPECT_NE(dot.find("n1 [shape=diamond, label=\"1: ball-distance p=0.5 (10)\\nvisits 10\"]"),
             std::string::npos);
   EXPECT_NE(dot.find("n1 -> n3 [label=\"1\"];"), std::string::npos);
   EXPECT_NE(dot.find("n2 -> n1;"), std::string::npos);

@@ -70,7 +70,7 @@ struct samples {
       "pipeline": [{"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},
         {"id": "select", "params": {"tournament_size": 2}},
         {"id": "vary", "params": {"elites": 1, "crossover_offspring": 1, "mutation_offspring": 2,
-          "crossover": "gnp_crossover", "mutation": "gnp_mutation"}}],
+          "crossover": "gnp-crossover", "mutation": "gnp-mutation"}}],
       "stop": {"generations": 1}})");
     run_request request;
     request.settings.dir = run_dir;

@@ -44,14 +44,14 @@ std::vector<std::string> stages_run_here() {
 // Parameters a stage cannot do without (none has a default); a new stage with a required
 // parameter fails the suite until it is given one here.
 json example_params(const std::string& stage) {
-  if (stage == "hill_climb") return {{"move", "gaussian"}, {"top_k", 2}, {"attempts", 3}};
+  if (stage == "hill-climb") return {{"move", "gaussian"}, {"top_k", 2}, {"attempts", 3}};
   return json::object();
 }
 
 json config_with(const std::string& stage) {
   json c = {{"seed", 3},
             {"population_size", 16},
-            {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 4}}}}},
+            {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 4}}}}},
             {"problem", "sphere"},
             {"stop", {{"generations", 5}}},
             {"checkpoint", {{"keep_last", 100}, {"coalesce", false}}}};

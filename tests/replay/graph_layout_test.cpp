@@ -30,7 +30,7 @@ TEST(GraphLayout, LabelsAreTheDotLabels) {
   }
   EXPECT_EQ(d.nodes[0].lines, std::vector<std::string>{"0: start"});
   EXPECT_EQ(d.nodes[2].lines,
-            (std::vector<std::string>{"2: forward_fast p=0.5 q=0", "stop p=0.5 q=0.25"}));
+            (std::vector<std::string>{"2: forward-fast p=0.5 q=0", "stop p=0.5 q=0.25"}));
   EXPECT_EQ(d.nodes[1].type, "judgment");
   EXPECT_EQ(d.nodes[5].type, "processing");
 }

@@ -15,9 +15,9 @@
 namespace gnp::replay::test {
 
 inline const char* k_library = R"({"library": [
-    {"id": "ball_angle", "count": 1}, {"id": "forward_fast", "count": 1},
-    {"id": "turn_left_large", "count": 1}, {"id": "turn_right_large", "count": 1},
-    {"id": "stop", "count": 1}, {"id": "ball_distance", "count": 1}]})";
+    {"id": "ball-angle", "count": 1}, {"id": "forward-fast", "count": 1},
+    {"id": "turn-left-large", "count": 1}, {"id": "turn-right-large", "count": 1},
+    {"id": "stop", "count": 1}, {"id": "ball-distance", "count": 1}]})";
 
 /// Steers towards the ball: right -> turn right, ahead -> forward, left -> turn left; node 5
 /// (stop) is never reached.
@@ -25,10 +25,10 @@ inline evo::gnp_genome steering() {
   using namespace evo::test;
   evo::gnp_genome g;
   g.nodes = {start(1),
-             node(evo::node_type::judgment, 1, {sub("ball_angle", {4, 4, 2, 3, 3})}),
-             node(evo::node_type::processing, 5, {sub("forward_fast", {1}, 0.0, 0.5)}),
-             node(evo::node_type::processing, 5, {sub("turn_left_large", {1}, 0.0, 0.5)}),
-             node(evo::node_type::processing, 5, {sub("turn_right_large", {1}, 0.0, 0.5)}),
+             node(evo::node_type::judgment, 1, {sub("ball-angle", {4, 4, 2, 3, 3})}),
+             node(evo::node_type::processing, 5, {sub("forward-fast", {1}, 0.0, 0.5)}),
+             node(evo::node_type::processing, 5, {sub("turn-left-large", {1}, 0.0, 0.5)}),
+             node(evo::node_type::processing, 5, {sub("turn-right-large", {1}, 0.0, 0.5)}),
              node(evo::node_type::processing, 5, {sub("stop", {1}, 0.0, 0.5)})};
   return g;
 }

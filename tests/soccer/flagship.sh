@@ -24,7 +24,7 @@ p["episode"] = {"steps": 200}
 vary = c["pipeline"][-1]["params"]
 vary["elites"], vary["crossover_offspring"], vary["mutation_offspring"] = 1, 6, 9
 for st in c["pipeline"]:
-    if st["id"] == "hill_climb":
+    if st["id"] == "hill-climb":
         st["params"].update({"top_k": 2, "attempts": 3})
 c["stop"] = {"generations": 100000, "max_evaluations": 5 * (16 + 2 * 3)}
 c["checkpoint"] = {"keep_last": 10, "keep_every": 0}

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -18,7 +20,7 @@ using nlohmann::json;
 
 json sphere(long long generations) {
   json c = json::parse(R"({"seed": 2, "population_size": 10,
-    "genome": {"id": "real_vector", "params": {"dimension": 3}}, "problem": {"id": "sphere"},
+    "genome": {"id": "real-vector", "params": {"dimension": 3}}, "problem": {"id": "sphere"},
     "checkpoint": {"keep_last": 10, "coalesce": false}})");
   c["stop"] = {{"generations", generations}};
   return resolve_config(c);
@@ -86,18 +88,48 @@ TEST_F(RunDirectory, AnUnreadableCheckpointIsKeptAsCorruptNeverDeleted) {
   EXPECT_EQ(list_checkpoints(dir / "checkpoints").size(), 2u);
 }
 
+// The plug-in ids of `doc` in the kebab case of this version: `ball_angle` is `ball-angle`.
+// Only string values change, and only those a registry knows in the other form; keys and
+// user-chosen node names (`frl_pursuit`) stay.
+json with_kebab_ids(const json& doc) {
+  static const std::set<std::string> renamed = {
+      "ball_angle",         "ball_distance",
+      "wall_distance",      "wall_angle",
+      "forward_medium",     "turn_left_large",
+      "turn_right_large",   "hill_climb",
+      "gnp_crossover",      "gnp_mutation",
+      "ball_pursuit_fuzzy", "wall_avoidance",
+      "speed_control",      "single_connection_or_function"};
+  if (doc.is_string() && renamed.count(doc.get<std::string>()) != 0) {
+    std::string id = doc.get<std::string>();
+    std::replace(id.begin(), id.end(), '_', '-');
+    return id;
+  }
+  json out = doc;
+  if (doc.is_object())
+    for (auto& [key, value] : out.items())
+      value = with_kebab_ids(value);
+  if (doc.is_array())
+    for (auto& value : out)
+      value = with_kebab_ids(value);
+  return out;
+}
+
 TEST_F(RunDirectory, ARunOfAnEarlierConfigFormKeepsItsCheckpoints) {
   // Generation 1 of a flagship-family run written when the GNP-RL parameters were flat keys
   // (epsilon, alpha, ..., q_init) of genome.params; its config.json is the config the checkpoint
-  // embeds.
-  const fs::path written = fs::path(GNP_SOURCE_DIR) /
-                           "fuzz/corpus/checkpoint/gnp-frl-flc-short-training-gen-000001.json";
-  const json doc = read_json_file(written);
+  // embeds. (Its ids are put in this version's style here: an earlier id is refused, by design.)
+  json doc = with_kebab_ids(read_json_file(fs::path(GNP_SOURCE_DIR) /
+                                           "tests/soccer/data/flat-learner-keys-gen-000001.json"));
   const json& old_config = doc.at("config");
   ASSERT_TRUE(old_config.at("genome").at("params").contains("q_init"));
+  doc["config_sha256"] = config_identity_hash(old_config);
+  doc["content_sha256"] = checkpoint_checksum_placeholder();
+  std::string bytes = doc.dump();
+  seal_checkpoint(bytes, "json");
   fs::create_directories(dir / "checkpoints");
   write_file_atomic(dir / "config.json", old_config.dump(2));
-  fs::copy_file(written, dir / "checkpoints" / "gen-000001.json");  // its sealed bytes
+  write_file_atomic(dir / "checkpoints" / "gen-000001.json", bytes);
   // Resolved now, the config reads as the learner object and hashes otherwise...
   const json now = resolve_config(old_config);
   EXPECT_TRUE(now.at("genome").at("params").contains("learner"));
@@ -122,7 +154,7 @@ TEST_F(RunDirectory, ARunOfAnEarlierConfigFormKeepsItsCheckpoints) {
 
 TEST(RunExperiment, RefusesWhatIsNotASoccerRun) {
   EXPECT_THROW(load_run_experiment("/nonexistent-run"), input_error);
-  const json c = json::parse(R"({"genome": {"id": "real_vector"}, "problem": {"id": "sphere"}})");
+  const json c = json::parse(R"({"genome": {"id": "real-vector"}, "problem": {"id": "sphere"}})");
   control::model_store models;
   EXPECT_THROW(load_soccer_experiment(c, "x.json", models), input_error);
   // The file and the field are told apart: `FILE: field`, not `FILE.field`.

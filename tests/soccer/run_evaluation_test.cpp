@@ -21,7 +21,7 @@ nlohmann::json small_config() {
     "pipeline": [{"id": "evaluate"}, {"id": "log"}, {"id": "checkpoint"},
       {"id": "select", "params": {"tournament_size": 2}},
       {"id": "vary", "params": {"elites": 1, "crossover_offspring": 3, "mutation_offspring": 4,
-        "crossover": "gnp_crossover", "mutation": "gnp_mutation"}}],
+        "crossover": "gnp-crossover", "mutation": "gnp-mutation"}}],
     "stop": {"generations": 2}})");
 }
 

@@ -35,7 +35,7 @@ json experiment(std::uint64_t seed) {
            {{"id", "gnp"},
             {"params",
              {{"library",
-               {"ball_angle", trained_node("pursuit_a", nullptr),
+               {"ball-angle", trained_node("pursuit_a", nullptr),
                 trained_node("pursuit_b", nullptr), trained_node("fixed", 5)}},
               {"nodes_per_function", 1}}}}},
           {"problem", {{"id", "soccer"}, {"params", {{"episodes", 1}}}}},
@@ -48,8 +48,8 @@ json experiment(std::uint64_t seed) {
               {{"elites", 1},
                {"crossover_offspring", 1},
                {"mutation_offspring", 2},
-               {"crossover", "gnp_crossover"},
-               {"mutation", "gnp_mutation"}}}}}}};
+               {"crossover", "gnp-crossover"},
+               {"mutation", "gnp-mutation"}}}}}}};
 }
 
 const json& train_of(const json& resolved, std::size_t entry) {
@@ -108,8 +108,8 @@ TEST_F(TrainedNodes, PatchesReachEveryInlineTrainingConfig) {
   });
   EXPECT_EQ(names, (std::vector<std::string>{"pursuit_a", "pursuit_b", "fixed"}));
   // Not a GNP library: nothing to do.
-  EXPECT_EQ(derive_node_training_seeds(json{{"genome", "real_vector"}}, 3),
-            (json{{"genome", "real_vector"}}));
+  EXPECT_EQ(derive_node_training_seeds(json{{"genome", "real-vector"}}, 3),
+            (json{{"genome", "real-vector"}}));
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ namespace {
 nlohmann::json config(int generations, nlohmann::json islands) {
   return {{"seed", 3},
           {"population_size", 16},
-          {"genome", {{"id", "real_vector"}, {"params", {{"dimension", 4}}}}},
+          {"genome", {{"id", "real-vector"}, {"params", {{"dimension", 4}}}}},
           {"problem", "rastrigin"},
           {"stop", {{"generations", generations}}},
           {"checkpoint", {{"keep_last", 100}}},

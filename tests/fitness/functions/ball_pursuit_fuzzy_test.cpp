@@ -39,7 +39,7 @@ episode_score run(fitness_function& f, const std::vector<step>& steps) {
 }
 
 double per_step(double angle_deg, double approach_mps) {
-  auto f = fitness_function_registry().create("ball_pursuit_fuzzy", "f");
+  auto f = fitness_function_registry().create("ball-pursuit-fuzzy", "f");
   return run(*f, {{angle_deg, approach_mps}}).score;
 }
 
@@ -64,7 +64,7 @@ TEST(BallPursuitFuzzy, FacingAndApproachingScoresHighest) {
 }
 
 TEST(BallPursuitFuzzy, ReachesEarnTheBonusAndTheirStepIsLeftOut) {
-  auto f = fitness_function_registry().create("ball_pursuit_fuzzy", "f");
+  auto f = fitness_function_registry().create("ball-pursuit-fuzzy", "f");
   EXPECT_EQ(f->objective_names(),
             (std::vector<std::string>{"mean_step_score", "balls_reached", "mean_abs_ball_angle_deg",
                                       "mean_ball_approach_mps"}));
@@ -76,12 +76,12 @@ TEST(BallPursuitFuzzy, ReachesEarnTheBonusAndTheirStepIsLeftOut) {
   EXPECT_NEAR(s.objectives[3], 0.8, 1e-9);
   EXPECT_NEAR(s.score, 1.0 + 0.5, 1e-12);
   auto g = fitness_function_registry().create(
-      {{"id", "ball_pursuit_fuzzy"}, {"params", {{"reach_bonus", 3.0}}}}, "f");
+      {{"id", "ball-pursuit-fuzzy"}, {"params", {{"reach_bonus", 3.0}}}}, "f");
   EXPECT_NEAR(run(*g, {{0, 0.8}, {0, 0.8, true}}).score, 1.0 + 3.0, 1e-12);
   // A file without the preset's variables is refused at the mapping.
   try {
     fitness_function_registry().create(
-        {{"id", "ball_pursuit_fuzzy"}, {"params", {{"file", "configs/fuzzy/fitness_cruise.fll"}}}},
+        {{"id", "ball-pursuit-fuzzy"}, {"params", {{"file", "configs/fuzzy/fitness_cruise.fll"}}}},
         "fitness");
     ADD_FAILURE() << "a system without the inputs was accepted";
   } catch (const input_error& e) {

@@ -16,7 +16,7 @@ sim::observation at(double t, double angle, bool reached = false) {
 }
 
 TEST(BallPursuit, ScoresBallsTimeAndAngle) {
-  auto f = fitness_function_registry().create("ball_pursuit", "fitness");
+  auto f = fitness_function_registry().create("ball-pursuit", "fitness");
   f->begin();
   const sim::command c;
   f->observe(at(0, 90), c, at(1, 90));
@@ -39,7 +39,7 @@ TEST(BallPursuit, ScoresBallsTimeAndAngle) {
 
 TEST(BallPursuit, WeightsComeFromTheParameters) {
   auto f = fitness_function_registry().create(
-      {{"id", "ball_pursuit"}, {"params", {{"w_balls", 10.0}, {"w_angle", 0.0}}}}, "fitness");
+      {{"id", "ball-pursuit"}, {"params", {{"w_balls", 10.0}, {"w_angle", 0.0}}}}, "fitness");
   f->begin();
   f->observe(at(0, 10), {}, at(20, 10, true));
   EXPECT_DOUBLE_EQ(f->finish().score, 10.0);
@@ -47,7 +47,7 @@ TEST(BallPursuit, WeightsComeFromTheParameters) {
   g->begin();
   EXPECT_DOUBLE_EQ(g->finish().score, 0.0);
   EXPECT_THROW(fitness_function_registry().create(
-                   {{"id", "ball_pursuit"}, {"params", {{"w_balls", -1.0}}}}, "fitness"),
+                   {{"id", "ball-pursuit"}, {"params", {{"w_balls", -1.0}}}}, "fitness"),
                input_error);
 }
 

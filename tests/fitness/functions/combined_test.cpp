@@ -76,7 +76,7 @@ TEST(Combined, DefaultsArePursuitWallsAndSpeed) {
   const nlohmann::json r = fitness_function_registry().resolve("combined", "f");
   const nlohmann::json& parts = r.at("params").at("parts");
   ASSERT_EQ(parts.size(), 3u);
-  const std::vector<std::string> ids{"ball_pursuit_fuzzy", "wall_avoidance", "speed_control"};
+  const std::vector<std::string> ids{"ball-pursuit-fuzzy", "wall-avoidance", "speed-control"};
   const std::vector<std::string> names{"pursuit", "walls", "speed"};
   const std::vector<double> weights{1.0, 1.0, 0.5};
   for (std::size_t k = 0; k < 3; ++k) {
@@ -98,14 +98,14 @@ TEST(Combined, DefaultsArePursuitWallsAndSpeed) {
 TEST(Combined, WeightedScoreIsTheWeightedSumOfThePartScores) {
   auto c =
       make_combined({{"parts",
-                      {{{"fitness", "ball_pursuit_fuzzy"}, {"weight", 2.0}},
-                       {{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", 0.1}}}}},
+                      {{{"fitness", "ball-pursuit-fuzzy"}, {"weight", 2.0}},
+                       {{"fitness", {{"id", "wall-avoidance"}, {"params", {{"close_m", 0.1}}}}},
                         {"weight", -1.5},
                         {"name", "walls"}}}}});
-  auto p = fitness_function_registry().create("ball_pursuit_fuzzy", "f");
+  auto p = fitness_function_registry().create("ball-pursuit-fuzzy", "f");
   auto w = fitness_function_registry().create(
-      {{"id", "wall_avoidance"}, {"params", {{"close_m", 0.1}}}}, "f");
-  EXPECT_EQ(c->objective_names()[0], "ball_pursuit_fuzzy");  // the name defaults to the id
+      {{"id", "wall-avoidance"}, {"params", {{"close_m", 0.1}}}}, "f");
+  EXPECT_EQ(c->objective_names()[0], "ball_pursuit_fuzzy");  // the id, as an identifier
   const auto r = simulate({c.get(), p.get(), w.get()}, "pursue", "near-wall", 4);
   for (std::size_t e = 0; e < 4; ++e) {
     const episode_score& sc = r[0][e];
@@ -160,7 +160,7 @@ TEST(Combined, FuzzyModeFeedsTheWeightedPartScoresToTheSystem) {
 TEST(Combined, CombinationsNest) {
   const auto inner = nlohmann::json{
       {"id", "combined"},
-      {"params", {{"parts", {{{"fitness", "wall_avoidance"}}, {{"fitness", "speed_control"}}}}}}};
+      {"params", {{"parts", {{{"fitness", "wall-avoidance"}}, {{"fitness", "speed-control"}}}}}}};
   auto c = make_combined({{"parts", {{{"fitness", inner}, {"name", "safe"}, {"weight", 3.0}}}}});
   auto i = fitness_function_registry().create(inner, "f");
   const auto r = simulate({c.get(), i.get()}, "random", "near-wall", 2);
@@ -173,30 +173,30 @@ TEST(Combined, BadPartsAreRefusedNamingTheField) {
   auto has = [](const std::string& error, const std::string& what) {
     return error.find(what) != std::string::npos;
   };
-  const nlohmann::json ok = {{"fitness", "speed_control"}};
+  const nlohmann::json ok = {{"fitness", "speed-control"}};
   EXPECT_TRUE(
-      has(combined_error_of({{"parts", {ok, {{"fitness", "speed_control"}, {"wieght", 1}}}}}),
+      has(combined_error_of({{"parts", {ok, {{"fitness", "speed-control"}, {"wieght", 1}}}}}),
           "f.params.parts[1].wieght"));
   EXPECT_TRUE(has(combined_error_of({{"parts", {{{"fitness", "sped_control"}}}}}),
                   "f.params.parts[0].fitness.id"));
   EXPECT_TRUE(
       has(combined_error_of(
               {{"parts",
-                {{{"fitness", {{"id", "wall_avoidance"}, {"params", {{"close_m", -1.0}}}}}}}}}),
+                {{{"fitness", {{"id", "wall-avoidance"}, {"params", {{"close_m", -1.0}}}}}}}}}),
           "f.params.parts[0].fitness.params.close_m"));
   EXPECT_TRUE(
       has(combined_error_of({{"parts", {{{"weight", 1.0}}}}}), "f.params.parts[0].fitness"));
   EXPECT_TRUE(has(combined_error_of({{"parts", {ok, ok}}}), "f.params.parts[1].name: duplicate"));
-  EXPECT_TRUE(has(combined_error_of({{"parts", {{{"fitness", "speed_control"}, {"name", "a.b"}}}}}),
+  EXPECT_TRUE(has(combined_error_of({{"parts", {{{"fitness", "speed-control"}, {"name", "a.b"}}}}}),
                   "f.params.parts[0].name"));
   EXPECT_TRUE(
       has(combined_error_of({{"parts", nlohmann::json::array()}}), "f.params.parts: must be"));
-  EXPECT_TRUE(has(combined_error_of({{"parts", "speed_control"}}), "f.params.parts: must be"));
+  EXPECT_TRUE(has(combined_error_of({{"parts", "speed-control"}}), "f.params.parts: must be"));
   EXPECT_TRUE(has(combined_error_of({{"mode", "sum"}}), "f.params.mode"));
   // Fuzzy mode: parts and the system's inputs must match by name.
-  const nlohmann::json three = {{{"fitness", "ball_pursuit_fuzzy"}, {"name", "pursuit"}},
-                                {{"fitness", "wall_avoidance"}, {"name", "walls"}},
-                                {{"fitness", "speed_control"}, {"name", "velocity"}}};
+  const nlohmann::json three = {{{"fitness", "ball-pursuit-fuzzy"}, {"name", "pursuit"}},
+                                {{"fitness", "wall-avoidance"}, {"name", "walls"}},
+                                {{"fitness", "speed-control"}, {"name", "velocity"}}};
   EXPECT_TRUE(has(combined_error_of({{"mode", "fuzzy"}, {"parts", three}}),
                   "f.params.parts[2].name: no input variable 'velocity'"));
   const nlohmann::json two = {three[0], three[1]};

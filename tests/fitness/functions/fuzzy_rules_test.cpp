@@ -54,7 +54,7 @@ std::string system_file() {
 fitness_function_ptr make_rules(nlohmann::json params) {
   if (!params.contains("file")) params["file"] = system_file();
   if (!params.contains("output")) params["output"] = "y";
-  return fitness_function_registry().create({{"id", "fuzzy_rules"}, {"params", params}}, "f");
+  return fitness_function_registry().create({{"id", "fuzzy-rules"}, {"params", params}}, "f");
 }
 
 std::string rules_error_of(const nlohmann::json& params) {
@@ -163,7 +163,7 @@ TEST(FuzzyRules, BadMappingsAreRefusedNamingTheField) {
 
 TEST(FuzzyRules, TheWorkedExampleOfTheDocsWorks) {
   // docs/fitness.md: a config-only "cruise" fitness function from configs/fuzzy/fitness_cruise.fll.
-  const auto spec = nlohmann::json::parse(R"({"id": "fuzzy_rules", "params": {
+  const auto spec = nlohmann::json::parse(R"({"id": "fuzzy-rules", "params": {
       "file": "configs/fuzzy/fitness_cruise.fll",
       "inputs": {"clearance": "wall_clearance_m", "speed": "forward_speed_mps"},
       "output": "cruise"}})");

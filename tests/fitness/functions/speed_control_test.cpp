@@ -36,7 +36,7 @@ episode_score run_speed(fitness_function& f, const std::vector<double>& v,
 }
 
 fitness_function_ptr make_speed(const nlohmann::json& params = nlohmann::json::object()) {
-  return fitness_function_registry().create({{"id", "speed_control"}, {"params", params}}, "f");
+  return fitness_function_registry().create({{"id", "speed-control"}, {"params", params}}, "f");
 }
 
 TEST(SpeedControl, ForwardAtTargetScoresOneAndStoppingZero) {

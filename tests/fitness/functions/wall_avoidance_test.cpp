@@ -32,7 +32,7 @@ episode_score run_wall(fitness_function& f, const std::vector<wall_step>& steps)
 }
 
 fitness_function_ptr make_wall(const nlohmann::json& params = nlohmann::json::object()) {
-  return fitness_function_registry().create({{"id", "wall_avoidance"}, {"params", params}}, "f");
+  return fitness_function_registry().create({{"id", "wall-avoidance"}, {"params", params}}, "f");
 }
 
 TEST(WallAvoidance, ClearEpisodeScoresOneAndContactsLowerIt) {
