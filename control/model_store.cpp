@@ -85,7 +85,10 @@ nlohmann::json model_store::make(const train_config& config, const std::string& 
     const std::chrono::duration<double> dt = std::chrono::steady_clock::now() - t0;
     std::ostringstream text;
     text << "gnp: training node model " << config.controller.at("id").get<std::string>() << " ("
-         << config.steps << " steps, seed " << config.seed << "): " << dt.count() << " s\n";
+         << config.steps << " steps, seed " << config.seed;
+    if (config.candidates > 1)
+      text << "; best of " << config.candidates << " runs: seed " << r.chosen_seed;
+    text << "): " << dt.count() << " s\n";
     report(text.str());
     model = std::move(r.model);
     const std::lock_guard lock(m_mutex);

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "core/parallel.hpp"
+#include "core/rng.hpp"
 #include "rl/epsilon_schedule.hpp"
 #include "rl/learner_params.hpp"
 #include "rl/policy.hpp"
@@ -36,7 +37,10 @@ const gnp::schema& train_config::schema() {
         .any("epsilon", json{{"kind", "linear"}, {"start", 0.2}, {"end", 0.01}, {"steps", 100000}},
              "exploration schedule: epsilon (or softmax temperature)")
         .string("epsilon_decay_per", "step", {"step", "episode"}, "what the schedule counts")
-        .integer("curve_window", 50, 1, 1e12, "steps per learning-curve window");
+        .integer("curve_window", 50, 1, 1e12, "steps per learning-curve window")
+        .any("selection", nullptr,
+             "best of several runs: {candidates, episodes}, kept by the mean validation return "
+             "of the training reward; null: one run");
     return out;
   }();
   return s;
@@ -88,6 +92,23 @@ train_config train_config::from_json(const json& j, const std::string& path) {
   c.steps = static_cast<std::uint64_t>(r.at("steps").get<long long>());
   c.seed = static_cast<std::uint64_t>(r.at("seed").get<long long>());
   c.curve_window = static_cast<std::uint64_t>(r.at("curve_window").get<long long>());
+  if (r.at("selection").is_null()) {
+    // Absent from the resolved form, so that a config without it keeps the identity (and its
+    // trained models the hash) it had before the key existed.
+    r.erase("selection");
+  } else {
+    static const gnp::schema selection = [] {
+      gnp::schema out;
+      out.integer("candidates", 1, 1, 1000, "training runs to choose from")
+          .integer("episodes", 12, 1, sim::max_episodes, "validation episodes per candidate");
+      return out;
+    }();
+    const std::string spath = join_path(path, "selection");
+    r["selection"] = selection.resolve(r.at("selection"), spath);
+    c.candidates = static_cast<std::uint64_t>(r["selection"].at("candidates").get<long long>());
+    c.validation_episodes =
+        static_cast<std::uint64_t>(r["selection"].at("episodes").get<long long>());
+  }
   // Build everything once, so a config the factories refuse fails here, not inside a run.
   (void)sim::controller_registry().create(c.controller, cpath);
   (void)reward_registry().create(c.reward, join_path(path, "reward"));
@@ -126,6 +147,21 @@ class curve_recorder final : public sim::step_observer {
   std::uint64_t m_close = 0, m_reached = 0, m_count = 0;
 };
 
+/// Sums the reward a controller would be given, for a controller that does not learn.
+class return_recorder final : public sim::step_observer {
+ public:
+  explicit return_recorder(sim::reward_function& reward) : m_reward(reward) {}
+  void on_step(const sim::observation& before, const sim::command& cmd,
+               const sim::observation& after) override {
+    m_sum += m_reward.reward(before, cmd, after);
+  }
+  double sum() const noexcept { return m_sum; }
+
+ private:
+  sim::reward_function& m_reward;
+  double m_sum = 0.0;
+};
+
 json greedy_spec(const json& learning_spec) {
   json spec = learning_spec;
   spec["params"]["mode"] = "greedy";
@@ -156,9 +192,12 @@ json curve_summary(const learning_curve& c) {
               {"last_quarter", part(n - q, q)}};
 }
 
-train_result train(const train_config& config, std::uint64_t seed) {
+namespace {
+
+train_result train_one(const train_config& config, std::uint64_t seed) {
   train_result out;
   out.seed = seed;
+  out.chosen_seed = seed;
   sim::controller_ptr learner = sim::controller_registry().create(config.controller, "controller");
   reward_ptr reward = reward_registry().create(config.reward, "reward");
   const sim::scenario_ptr scenario =
@@ -197,6 +236,51 @@ train_result train(const train_config& config, std::uint64_t seed) {
   out.model = make_model(greedy_spec(config.controller), *learner, training);
   out.controller = model_controller(out.model, "");
   return out;
+}
+
+/// Mean return of the training reward over the validation episodes, greedy.
+double validation_return(const train_config& config, sim::controller& greedy, std::uint64_t seed) {
+  reward_ptr reward = reward_registry().create(config.reward, "reward");
+  const sim::scenario_ptr scenario =
+      sim::scenario_registry().create(config.scenario, "scenario", config.world);
+  return_recorder recorder(*reward);
+  sim::episode_hooks hooks;
+  hooks.observer = &recorder;
+  sim::episode_runner runner(config.world, config.episode);
+  // Training episodes are (seed, e) with e counting up from 0; validation runs on another
+  // stream's seed, so no candidate is scored on starts it trained on.
+  const std::uint64_t validation_seed = derive_key(seed, {tag("train.validation")});
+  for (std::uint64_t e = 0; e < config.validation_episodes; ++e)
+    (void)runner.run(*scenario, greedy, validation_seed, e, hooks);
+  return recorder.sum() / static_cast<double>(config.validation_episodes);
+}
+
+}  // namespace
+
+train_result train(const train_config& config, std::uint64_t seed) {
+  if (config.candidates <= 1) return train_one(config, seed);
+  train_result best;
+  json scores = json::array();
+  std::uint64_t chosen = 0;
+  double best_score = 0.0;
+  for (std::uint64_t k = 0; k < config.candidates; ++k) {
+    // 31 bits, like every seed a config can spell, so a candidate can be retrained alone.
+    const std::uint64_t candidate_seed =
+        k == 0 ? seed : derive_key(seed, {tag("train.candidate"), k}) >> 33;
+    train_result r = train_one(config, candidate_seed);
+    const double score = validation_return(config, *r.controller, seed);
+    scores.push_back({{"seed", candidate_seed}, {"validation_return", score}});
+    if (k == 0 || score > best_score) {
+      best_score = score;
+      chosen = k;
+      best = std::move(r);
+    }
+  }
+  best.seed = seed;
+  best.model["training"]["seed"] = seed;
+  best.model["training"]["selection"] = {
+      {"candidates", scores}, {"chosen", chosen}, {"chosen_seed", best.chosen_seed}};
+  return best;
 }
 
 std::vector<train_result> train_runs(const train_config& config, std::size_t runs, int threads) {

@@ -26,6 +26,15 @@
 //                   "steps": 100000}
 //   epsilon_decay_per  "step" (default) or "episode": what the schedule counts
 //   curve_window    steps per learning-curve window (>= 1); default 50
+//   selection       best of several training runs (absent or null: one run):
+//                   {"candidates": K (>= 1), "episodes": N (>= 1, default 12)}. K runs train
+//                   from seeds that derive from the run seed (the first is the run seed
+//                   itself), each greedy result then runs N validation episodes of the training
+//                   scenario with episode options as in training, on starts of a stream keyed
+//                   by the run seed alone (the same for every candidate, disjoint from the
+//                   training episodes), and the one with the highest mean return of the
+//                   training reward is kept (ties: the earliest). Selection uses nothing but the
+//                   training scenario and reward, so it is part of the training, not of any test.
 //
 // A run: episode e (0-based) runs with the run seed, episode index e, one controller instance
 // that keeps learning across episodes and one reward instance. Everything random derives from
@@ -55,7 +64,9 @@ struct train_config {
   std::uint64_t steps = 120000;
   std::uint64_t seed = 1;
   std::uint64_t curve_window = 50;
-  nlohmann::json resolved;  ///< the whole config with every default filled in
+  std::uint64_t candidates = 1;           ///< selection.candidates (1: no selection)
+  std::uint64_t validation_episodes = 0;  ///< selection.episodes
+  nlohmann::json resolved;                ///< the whole config with every default filled in
 
   /// The config schema (see above), for `gnp list` and validation.
   static const gnp::schema& schema();
@@ -74,7 +85,8 @@ struct learning_curve {
 };
 
 struct train_result {
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;         ///< the run seed
+  std::uint64_t chosen_seed = 0;  ///< the seed of the kept candidate (`seed` without selection)
   std::uint64_t steps = 0;
   std::uint64_t episodes = 0;
   learning_curve curve;
@@ -85,7 +97,8 @@ struct train_result {
   sim::controller_ptr controller;
 };
 
-/// Trains one run with `seed`. Throws `gnp::input_error` for a config the factories refuse.
+/// Trains one run with `seed` (with `selection`, its candidates and keeps the best). Throws
+/// `gnp::input_error` for a config the factories refuse.
 train_result train(const train_config& config, std::uint64_t seed);
 
 /// `runs` (>= 1) independent runs with seeds config.seed + r, on `threads` threads (<= 0: all

@@ -17,6 +17,15 @@ double sensor_judgment::measure(const sim::observation& obs) const noexcept {
       return obs.wall_distance_m;
     case sensor::wall_angle:
       return obs.wall_angle_deg;
+    case sensor::ball_wall_gap: {
+      // The ball's offset along the outward normal of the robot's nearest wall, from the robot's
+      // own sensors: a robot can tell a ball lying at that wall without knowing the field.
+      constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
+      const double along =
+          obs.ball_distance_m * std::cos((obs.ball_angle_deg - obs.wall_angle_deg) * rad_per_deg);
+      const double gap = obs.wall_distance_m - along;
+      return gap > 0.0 ? gap : 0.0;
+    }
     case sensor::heading: {
       const double u = obs.heading_deg + 45.0;
       return u < 0.0 ? u + 360.0 : (u >= 360.0 ? u - 360.0 : u);
@@ -126,6 +135,10 @@ void add_motion(const char* id, const char* doc, motion_node::kind k, const char
                S::wall_distance, {0.08, 0.20});
   add_judgment("wall-angle", "angle to the nearest wall, deg (5 branches)", S::wall_angle,
                {-90.0, -30.0, 30.0, 90.0});
+  add_judgment("ball-wall-distance",
+               "distance from the ball to the robot's nearest wall line, m (at the wall, near, "
+               "open), from the ball and wall sensors",
+               S::ball_wall_gap, {0.10, 0.30});
   add_judgment("heading",
                "absolute heading: east, north, west, south (measured as (heading + 45) mod 360)",
                S::heading, {90.0, 180.0, 270.0});

@@ -2,17 +2,21 @@
 // The soccer node library: judgments on the robot's sensors and processing nodes that act.
 //
 // Judgments (branches; default thresholds, each overridable with the `thresholds` parameter):
-//   ball_angle     angle to the ball, deg: 5 branches at -60, -15, 15, 60
+//   ball-angle     angle to the ball, deg: 5 branches at -60, -15, 15, 60
 //                  (far right, right, ahead, left, far left)
-//   ball_distance  distance to the ball, m: 3 branches at 0.15, 0.45 (near, middle, far)
-//   wall_distance  distance from the robot centre to the nearest wall, m: 3 at 0.08, 0.20
-//   wall_angle     angle to the nearest wall, deg: 5 branches at -90, -30, 30, 90
+//   ball-distance  distance to the ball, m: 3 branches at 0.15, 0.45 (near, middle, far)
+//   wall-distance  distance from the robot centre to the nearest wall, m: 3 at 0.08, 0.20
+//   wall-angle     angle to the nearest wall, deg: 5 branches at -90, -30, 30, 90
+//   ball-wall-distance  distance from the ball centre to the robot's nearest wall line, m:
+//                  3 branches at 0.10, 0.30 (at the wall, near, open); computed from the ball
+//                  and wall sensors, wall_distance - ball_distance cos(ball_angle - wall_angle),
+//                  clamped at 0
 //   heading        absolute heading: 4 branches, east (-45, 45], north, west, south; measured
 //                  as (heading + 45) mod 360 with thresholds 90, 180, 270
 // Processing (the param gene scales the nominal value by 0.75 + 0.5 param, i.e. +-25 %):
-//   forward_slow / forward_medium / forward_fast   straight ahead at 0.2 / 0.5 / 0.9 m/s
-//   turn_left_small / turn_left_large              heading change +4 / +12 deg per step, keeping
-//   turn_right_small / turn_right_large            the current forward speed (-4 / -12 deg)
+//   forward-slow / forward-medium / forward-fast   straight ahead at 0.2 / 0.5 / 0.9 m/s
+//   turn-left-small / turn-left-large              heading change +4 / +12 deg per step, keeping
+//   turn-right-small / turn-right-large            the current forward speed (-4 / -12 deg)
 //   stop                                           both wheels stopped
 //   reverse                                        straight back at 0.3 m/s
 //   controller                                     one step of any registered sim controller,
@@ -32,7 +36,14 @@ namespace gnp::evo {
 /// A judgment on one sensor value with fixed thresholds.
 class sensor_judgment final : public node_function {
  public:
-  enum class sensor { ball_angle, ball_distance, wall_distance, wall_angle, heading };
+  enum class sensor {
+    ball_angle,
+    ball_distance,
+    wall_distance,
+    wall_angle,
+    ball_wall_gap,
+    heading
+  };
   /// `thresholds` ascending and non-empty (checked by the registration).
   sensor_judgment(sensor s, std::vector<double> thresholds)
       : m_sensor(s), m_thresholds(std::move(thresholds)) {}

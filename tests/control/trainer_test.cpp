@@ -162,6 +162,48 @@ TEST(TrainerParallel, RunsAreIdenticalAtAnyThreadCount) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6000 / 50);
 }
 
+TEST(TrainConfig, SelectionIsOptionalAndCheckedByField) {
+  nlohmann::json j = read_json_file(test::source("configs/train/fuzzy-rl.json"));
+  // Without the key the resolved form has none, so earlier configs keep their identity.
+  EXPECT_FALSE(train_config::from_json(j).resolved.contains("selection"));
+  j["selection"] = {{"candidates", 3}};
+  const auto c = train_config::from_json(j);
+  EXPECT_EQ(c.candidates, 3u);
+  EXPECT_EQ(c.validation_episodes, 12u);
+  EXPECT_EQ(c.resolved.at("selection"), (nlohmann::json{{"candidates", 3}, {"episodes", 12}}));
+  EXPECT_NE(error_of({{"selection", {{"candidates", 0}}}}).find("selection.candidates"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"selection", {{"episodez", 2}}}}).find("selection.episodez"),
+            std::string::npos);
+}
+
+TEST(Trainer, SelectionKeepsTheCandidateWithTheBestValidationReturn) {
+  nlohmann::json j = read_json_file(test::source("configs/train/fuzzy-rl.json"));
+  j["steps"] = 6000;
+  j["selection"] = {{"candidates", 3}, {"episodes", 2}};
+  const auto config = train_config::from_json(j);
+  const auto r = train(config, 5);
+  const auto& sel = r.model.at("training").at("selection");
+  ASSERT_EQ(sel.at("candidates").size(), 3u);
+  EXPECT_EQ(sel.at("candidates")[0].at("seed"), 5);
+  std::size_t best = 0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (sel["candidates"][k]["validation_return"].get<double>() >
+        sel["candidates"][best]["validation_return"].get<double>())
+      best = k;
+  }
+  EXPECT_EQ(sel.at("chosen"), best);
+  EXPECT_EQ(r.seed, 5u);
+  EXPECT_EQ(r.chosen_seed, sel["candidates"][best]["seed"].get<std::uint64_t>());
+  // The candidates really differ, and the kept one is exactly that seed's single run.
+  EXPECT_NE(sel["candidates"][0]["validation_return"], sel["candidates"][1]["validation_return"]);
+  j.erase("selection");
+  const auto alone = train(train_config::from_json(j), r.chosen_seed);
+  EXPECT_EQ(r.model.at("state"), alone.model.at("state"));
+  // Deterministic, like any training.
+  EXPECT_EQ(dump_pretty(r.model), dump_pretty(train(config, 5).model));
+}
+
 TEST(Model, LoadsTheTrainedControllerFromAFile) {
   nlohmann::json j = read_json_file(test::source("configs/train/rl-fuzzified.json"));
   j["steps"] = 3000;

@@ -1,5 +1,7 @@
 #include "evo/nodes/soccer_nodes.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
@@ -18,8 +20,10 @@ TEST(SoccerNodes, JudgmentsHaveTheDocumentedBranches) {
   EXPECT_EQ(make("wall-distance")->branches(), 3);
   EXPECT_EQ(make("wall-angle")->branches(), 5);
   EXPECT_EQ(make("heading")->branches(), 4);
+  EXPECT_EQ(make("ball-wall-distance")->branches(), 3);
   EXPECT_EQ(make({{"id", "ball-distance"}, {"params", {{"thresholds", {0.3}}}}})->branches(), 2);
-  for (const char* id : {"ball-angle", "ball-distance", "wall-distance", "wall-angle", "heading"})
+  for (const char* id : {"ball-angle", "ball-distance", "wall-distance", "wall-angle",
+                         "ball-wall-distance", "heading"})
     EXPECT_EQ(make(id)->type(), node_type::judgment);
 }
 
@@ -40,6 +44,35 @@ TEST(SoccerNodes, JudgmentsMeasureTheirSensor) {
   EXPECT_EQ(make("heading")->measure(o), 75);
   o.heading_deg = 180;
   EXPECT_EQ(make("heading")->measure(o), 225);
+}
+
+TEST(SoccerNodes, BallWallDistanceIsTheBallsGapToTheRobotsNearestWall) {
+  const auto j = make("ball-wall-distance");
+  const auto branch = [&j](const sim::observation& obs) {
+    const auto t = j->thresholds();
+    return std::upper_bound(t.begin(), t.end(), j->measure(obs)) - t.begin();
+  };
+  sim::observation o;
+  // The nearest wall 0.40 m away dead ahead; a ball 0.35 m ahead lies 0.05 m from it.
+  o.wall_distance_m = 0.40;
+  o.wall_angle_deg = 0;
+  o.ball_distance_m = 0.35;
+  o.ball_angle_deg = 0;
+  EXPECT_NEAR(j->measure(o), 0.05, 1e-12);
+  EXPECT_EQ(branch(o), 0);
+  // The same ball seen at 60 deg from the wall's normal is 0.175 m closer to it than the robot.
+  o.ball_angle_deg = 60;
+  EXPECT_NEAR(j->measure(o), 0.225, 1e-12);
+  EXPECT_EQ(branch(o), 1);
+  // Behind the robot, away from the wall: the gap grows past the robot's own distance.
+  o.wall_angle_deg = 90;
+  o.ball_angle_deg = -90;
+  EXPECT_NEAR(j->measure(o), 0.75, 1e-12);
+  EXPECT_EQ(branch(o), 2);
+  // A ball reported beyond the wall line (sensor rounding at a contact) reads as at the wall.
+  o.ball_angle_deg = 90;
+  o.ball_distance_m = 0.45;
+  EXPECT_EQ(j->measure(o), 0.0);
 }
 
 TEST(SoccerNodes, ProcessingNodesAct) {
