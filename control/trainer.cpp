@@ -39,8 +39,8 @@ const gnp::schema& train_config::schema() {
         .string("epsilon_decay_per", "step", {"step", "episode"}, "what the schedule counts")
         .integer("curve_window", 50, 1, 1e12, "steps per learning-curve window")
         .any("selection", nullptr,
-             "best of several runs: {candidates, episodes}, kept by the mean validation return "
-             "of the training reward; null: one run");
+             "best of several runs: {candidates, episodes, reward}, kept by the mean validation "
+             "return; null: one run");
     return out;
   }();
   return s;
@@ -100,7 +100,11 @@ train_config train_config::from_json(const json& j, const std::string& path) {
     static const gnp::schema selection = [] {
       gnp::schema out;
       out.integer("candidates", 1, 1, 1000, "training runs to choose from")
-          .integer("episodes", 12, 1, sim::max_episodes, "validation episodes per candidate");
+          .integer("episodes", 12, 1, sim::max_episodes, "validation episodes per candidate")
+          .any("reward", nullptr, "what the validation returns sum: a reward; null: the training's")
+          .any("scenario", nullptr,
+               "where the validation episodes start: a scenario, or a list (the episodes on "
+               "each); null: the training's");
       return out;
     }();
     const std::string spath = join_path(path, "selection");
@@ -108,6 +112,32 @@ train_config train_config::from_json(const json& j, const std::string& path) {
     c.candidates = static_cast<std::uint64_t>(r["selection"].at("candidates").get<long long>());
     c.validation_episodes =
         static_cast<std::uint64_t>(r["selection"].at("episodes").get<long long>());
+    json& reward = r["selection"]["reward"];
+    if (!reward.is_null()) {
+      reward = reward_registry().resolve(reward, join_path(spath, "reward"));
+      (void)reward_registry().create(reward, join_path(spath, "reward"));
+    }
+    c.validation_reward = reward.is_null() ? c.reward : reward;
+    json& scenario = r["selection"]["scenario"];
+    if (scenario.is_null()) {
+      c.validation_scenarios = {c.scenario};
+    } else {
+      // A list runs the episodes on each: one scenario per wall, say, where a mixed scenario
+      // would draw a wall per respawn.
+      const bool list = scenario.is_array();
+      if (list && scenario.empty())
+        throw input_error(join_path(spath, "scenario"), "needs at least one scenario");
+      json& refs = scenario;
+      const std::size_t n = list ? refs.size() : 1;
+      for (std::size_t i = 0; i < n; ++i) {
+        json& ref = list ? refs[i] : refs;
+        const std::string at =
+            list ? join_path(join_path(spath, "scenario"), i) : join_path(spath, "scenario");
+        ref = sim::scenario_registry().resolve(ref, at);
+        (void)sim::scenario_registry().create(ref, at, c.world);
+        c.validation_scenarios.push_back(ref);
+      }
+    }
   }
   // Build everything once, so a config the factories refuse fails here, not inside a run.
   (void)sim::controller_registry().create(c.controller, cpath);
@@ -238,11 +268,9 @@ train_result train_one(const train_config& config, std::uint64_t seed) {
   return out;
 }
 
-/// Mean return of the training reward over the validation episodes, greedy.
+/// Mean return of the validation reward over the validation episodes, greedy.
 double validation_return(const train_config& config, sim::controller& greedy, std::uint64_t seed) {
-  reward_ptr reward = reward_registry().create(config.reward, "reward");
-  const sim::scenario_ptr scenario =
-      sim::scenario_registry().create(config.scenario, "scenario", config.world);
+  reward_ptr reward = reward_registry().create(config.validation_reward, "selection.reward");
   return_recorder recorder(*reward);
   sim::episode_hooks hooks;
   hooks.observer = &recorder;
@@ -250,9 +278,14 @@ double validation_return(const train_config& config, sim::controller& greedy, st
   // Training episodes are (seed, e) with e counting up from 0; validation runs on another
   // stream's seed, so no candidate is scored on starts it trained on.
   const std::uint64_t validation_seed = derive_key(seed, {tag("train.validation")});
-  for (std::uint64_t e = 0; e < config.validation_episodes; ++e)
-    (void)runner.run(*scenario, greedy, validation_seed, e, hooks);
-  return recorder.sum() / static_cast<double>(config.validation_episodes);
+  for (const json& ref : config.validation_scenarios) {
+    const sim::scenario_ptr scenario =
+        sim::scenario_registry().create(ref, "selection.scenario", config.world);
+    for (std::uint64_t e = 0; e < config.validation_episodes; ++e)
+      (void)runner.run(*scenario, greedy, validation_seed, e, hooks);
+  }
+  return recorder.sum() /
+         static_cast<double>(config.validation_episodes * config.validation_scenarios.size());
 }
 
 }  // namespace

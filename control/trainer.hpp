@@ -27,14 +27,18 @@
 //   epsilon_decay_per  "step" (default) or "episode": what the schedule counts
 //   curve_window    steps per learning-curve window (>= 1); default 50
 //   selection       best of several training runs (absent or null: one run):
-//                   {"candidates": K (>= 1), "episodes": N (>= 1, default 12)}. K runs train
+//                   {"candidates": K (>= 1), "episodes": N (>= 1, default 12), "reward": R,
+//                   "scenario": S} (R and S default to null: the training's; S may be a list,
+//                   N episodes on each). K runs train
 //                   from seeds that derive from the run seed (the first is the run seed
-//                   itself), each greedy result then runs N validation episodes of the training
-//                   scenario with episode options as in training, on starts of a stream keyed
+//                   itself), each greedy result then runs N validation episodes of S with
+//                   episode options as in training, on starts of a stream keyed
 //                   by the run seed alone (the same for every candidate, disjoint from the
-//                   training episodes), and the one with the highest mean return of the
-//                   training reward is kept (ties: the earliest). Selection uses nothing but the
-//                   training scenario and reward, so it is part of the training, not of any test.
+//                   training episodes), and the one with the highest mean return of R is kept
+//                   (ties: the earliest). R can weigh what the training reward trades away (a
+//                   contact, say) more heavily, and S can ask for situations the training
+//                   scenario seldom makes. Which scenario that is decides what a result shows: a
+//                   validation on a test scenario's family selects for that test.
 //
 // A run: episode e (0-based) runs with the run seed, episode index e, one controller instance
 // that keeps learning across episodes and one reward instance. Everything random derives from
@@ -64,9 +68,11 @@ struct train_config {
   std::uint64_t steps = 120000;
   std::uint64_t seed = 1;
   std::uint64_t curve_window = 50;
-  std::uint64_t candidates = 1;           ///< selection.candidates (1: no selection)
-  std::uint64_t validation_episodes = 0;  ///< selection.episodes
-  nlohmann::json resolved;                ///< the whole config with every default filled in
+  std::uint64_t candidates = 1;                      ///< selection.candidates (1: no selection)
+  std::uint64_t validation_episodes = 0;             ///< selection.episodes
+  nlohmann::json validation_reward;                  ///< selection.reward, else `reward`
+  std::vector<nlohmann::json> validation_scenarios;  ///< selection.scenario, else {`scenario`}
+  nlohmann::json resolved;  ///< the whole config with every default filled in
 
   /// The config schema (see above), for `gnp list` and validation.
   static const gnp::schema& schema();

@@ -170,7 +170,23 @@ TEST(TrainConfig, SelectionIsOptionalAndCheckedByField) {
   const auto c = train_config::from_json(j);
   EXPECT_EQ(c.candidates, 3u);
   EXPECT_EQ(c.validation_episodes, 12u);
-  EXPECT_EQ(c.resolved.at("selection"), (nlohmann::json{{"candidates", 3}, {"episodes", 12}}));
+  EXPECT_EQ(c.resolved.at("selection"),
+            (nlohmann::json{
+                {"candidates", 3}, {"episodes", 12}, {"reward", nullptr}, {"scenario", nullptr}}));
+  EXPECT_EQ(c.validation_scenarios, std::vector<nlohmann::json>{c.scenario});
+  EXPECT_EQ(c.validation_reward, c.reward);
+  j["selection"]["reward"] = "wall-avoidance";
+  EXPECT_EQ(train_config::from_json(j).validation_reward.at("id"), "wall-avoidance");
+  EXPECT_NE(error_of({{"selection", {{"reward", "wall_avoidance"}}}}).find("selection.reward.id"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"selection", {{"scenario", "near_wall"}}}}).find("selection.scenario.id"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"selection", {{"scenario", {"near-wall", "nope"}}}}})
+                .find("selection.scenario[1].id"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"selection", {{"scenario", nlohmann::json::array()}}}})
+                .find("selection.scenario: needs at least one"),
+            std::string::npos);
   EXPECT_NE(error_of({{"selection", {{"candidates", 0}}}}).find("selection.candidates"),
             std::string::npos);
   EXPECT_NE(error_of({{"selection", {{"episodez", 2}}}}).find("selection.episodez"),
@@ -202,6 +218,21 @@ TEST(Trainer, SelectionKeepsTheCandidateWithTheBestValidationReturn) {
   EXPECT_EQ(r.model.at("state"), alone.model.at("state"));
   // Deterministic, like any training.
   EXPECT_EQ(dump_pretty(r.model), dump_pretty(train(config, 5).model));
+  // Another validation reward, or scenario, scores the same candidates otherwise.
+  j["selection"] = {{"candidates", 3}, {"episodes", 2}, {"reward", "wall-avoidance"}};
+  const auto other = train(train_config::from_json(j), 5);
+  const auto& sel2 = other.model.at("training").at("selection");
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(sel2["candidates"][k]["seed"], sel["candidates"][k]["seed"]);
+    EXPECT_NE(sel2["candidates"][k]["validation_return"],
+              sel["candidates"][k]["validation_return"]);
+  }
+  j["selection"] = {
+      {"candidates", 3}, {"episodes", 1}, {"scenario", {"close-to-wall-1", "close-to-wall-3"}}};
+  const auto third = train(train_config::from_json(j), 5);
+  const auto& sel3 = third.model.at("training").at("selection").at("candidates");
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NE(sel3[k]["validation_return"], sel["candidates"][k]["validation_return"]);
 }
 
 TEST(Model, LoadsTheTrainedControllerFromAFile) {
