@@ -39,8 +39,8 @@ const gnp::schema& train_config::schema() {
         .string("epsilon_decay_per", "step", {"step", "episode"}, "what the schedule counts")
         .integer("curve_window", 50, 1, 1e12, "steps per learning-curve window")
         .any("selection", nullptr,
-             "best of several runs: {candidates, episodes, reward}, kept by the mean validation "
-             "return; null: one run");
+             "best of several runs: {candidates, episodes, reward, scenario}, kept by the mean "
+             "validation return; null: one run");
     return out;
   }();
   return s;
@@ -124,19 +124,17 @@ train_config train_config::from_json(const json& j, const std::string& path) {
     } else {
       // A list runs the episodes on each: one scenario per wall, say, where a mixed scenario
       // would draw a wall per respawn.
+      const std::string at = join_path(spath, "scenario");
       const bool list = scenario.is_array();
-      if (list && scenario.empty())
-        throw input_error(join_path(spath, "scenario"), "needs at least one scenario");
-      json& refs = scenario;
-      const std::size_t n = list ? refs.size() : 1;
-      for (std::size_t i = 0; i < n; ++i) {
-        json& ref = list ? refs[i] : refs;
-        const std::string at =
-            list ? join_path(join_path(spath, "scenario"), i) : join_path(spath, "scenario");
-        ref = sim::scenario_registry().resolve(ref, at);
-        (void)sim::scenario_registry().create(ref, at, c.world);
+      if (list && scenario.empty()) throw input_error(at, "needs at least one scenario");
+      auto add = [&](json& ref, const std::string& ref_path) {
+        ref = sim::scenario_registry().resolve(ref, ref_path);
+        (void)sim::scenario_registry().create(ref, ref_path, c.world);
         c.validation_scenarios.push_back(ref);
-      }
+      };
+      if (!list) add(scenario, at);
+      for (std::size_t i = 0; list && i < scenario.size(); ++i)
+        add(scenario[i], join_path(at, i));
     }
   }
   // Build everything once, so a config the factories refuse fails here, not inside a run.

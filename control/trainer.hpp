@@ -28,17 +28,16 @@
 //   curve_window    steps per learning-curve window (>= 1); default 50
 //   selection       best of several training runs (absent or null: one run):
 //                   {"candidates": K (>= 1), "episodes": N (>= 1, default 12), "reward": R,
-//                   "scenario": S} (R and S default to null: the training's; S may be a list,
-//                   N episodes on each). K runs train
-//                   from seeds that derive from the run seed (the first is the run seed
-//                   itself), each greedy result then runs N validation episodes of S with
-//                   episode options as in training, on starts of a stream keyed
-//                   by the run seed alone (the same for every candidate, disjoint from the
-//                   training episodes), and the one with the highest mean return of R is kept
-//                   (ties: the earliest). R can weigh what the training reward trades away (a
-//                   contact, say) more heavily, and S can ask for situations the training
-//                   scenario seldom makes. Which scenario that is decides what a result shows: a
-//                   validation on a test scenario's family selects for that test.
+//                   "scenario": S}, R and S null by default (the training's), S a scenario or
+//                   a list of them (N episodes on each). K runs train from seeds derived from
+//                   the run seed (the first is the run seed itself); each greedy result runs
+//                   the validation episodes, with episode options as in training, on starts of
+//                   a stream keyed by the run seed alone (the same for every candidate,
+//                   disjoint from the training episodes); the one with the highest mean return
+//                   of R is kept (ties: the earliest). R can price what the training reward
+//                   trades away (a contact, say) higher, and S can ask for situations the
+//                   training scenario seldom makes. Which scenario that is decides what a result
+//                   shows: a validation on a test scenario's family selects for that test.
 //
 // A run: episode e (0-based) runs with the run seed, episode index e, one controller instance
 // that keeps learning across episodes and one reward instance. Everything random derives from
