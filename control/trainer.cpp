@@ -295,7 +295,7 @@ train_result train(const train_config& config, std::uint64_t seed) {
   std::uint64_t chosen = 0;
   double best_score = 0.0;
   for (std::uint64_t k = 0; k < config.candidates; ++k) {
-    // 31 bits, like every seed a config can spell, so a candidate can be retrained alone.
+    // 31 bits, a seed any config can give as `seed`, so a candidate can be retrained alone.
     const std::uint64_t candidate_seed =
         k == 0 ? seed : derive_key(seed, {tag("train.candidate"), k}) >> 33;
     train_result r = train_one(config, candidate_seed);

@@ -4,6 +4,7 @@
 
 #include "control/reward.hpp"
 #include "core/error.hpp"
+#include "sim/geometry.hpp"
 
 namespace gnp::evo {
 
@@ -20,9 +21,8 @@ double sensor_judgment::measure(const sim::observation& obs) const noexcept {
     case sensor::ball_wall_gap: {
       // The ball's offset along the outward normal of the robot's nearest wall, from the robot's
       // own sensors: a robot can tell a ball lying at that wall without knowing the field.
-      constexpr double rad_per_deg = 3.14159265358979323846 / 180.0;
-      const double along =
-          obs.ball_distance_m * std::cos((obs.ball_angle_deg - obs.wall_angle_deg) * rad_per_deg);
+      const double along = obs.ball_distance_m *
+                           std::cos((obs.ball_angle_deg - obs.wall_angle_deg) * sim::rad_per_deg);
       const double gap = obs.wall_distance_m - along;
       return gap > 0.0 ? gap : 0.0;
     }
