@@ -80,9 +80,10 @@ bool episode_runner::reached() const noexcept {
   return dx * dx + dy * dy <= m_options.reach_distance_m * m_options.reach_distance_m;
 }
 
-episode_metrics episode_runner::run(const scenario& sc, controller& ctrl, std::uint64_t seed,
+episode_metrics episode_runner::run(const scenario& given, controller& ctrl, std::uint64_t seed,
                                     std::uint64_t episode_index, const episode_hooks& hooks) {
   const world_def& def = m_world.def();
+  const scenario& sc = given.for_episode(seed, episode_index);
   const start_state start = sc.start(seed, episode_index);
   m_world.reset(start.robot, start.ball);
   gnp::rng respawn_rng = gnp::rng::stream(seed, {episode_index, gnp::tag("respawn")});

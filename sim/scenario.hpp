@@ -10,8 +10,8 @@
 //
 // Registered scenarios (parameters in `gnp list`): `random`, `near-wall`, `close-to-wall-1` ..
 // `close-to-wall-4`, `centre`, `test-set` (a fixed held-out list of starts), `fixed` (one given
-// start, as read from a start file) and `mixed` (starts and respawns drawn from several of
-// these by weight).
+// start, as read from a start file), `mixed` (starts and respawns drawn from several of
+// these by weight) and `in-turn` (each episode wholly from one of several, in turn).
 
 #include <cstdint>
 #include <memory>
@@ -42,6 +42,15 @@ class scenario {
 
   /// A new ball (at rest) after a reach, with the robot at `robot`, drawing from `r`.
   virtual ball_state respawn(gnp::rng& r, const robot_state& robot) const = 0;
+
+  /// The scenario that makes episode `episode_index` of a run seeded with `seed`, its start and
+  /// its respawns: itself, or for a scenario made of parts taken per episode (`in-turn`), that
+  /// episode's part. The episode runner asks it once per episode, since a respawn alone does not
+  /// know its episode.
+  virtual const scenario& for_episode(std::uint64_t /*seed*/,
+                                      std::uint64_t /*episode_index*/) const {
+    return *this;
+  }
 
   /// How many distinct starts the scenario has (`test-set`: its size), or 0 when every episode
   /// index gives a new seeded start.

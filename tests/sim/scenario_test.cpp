@@ -3,10 +3,13 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <typeinfo>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "sim/controller.hpp"
+#include "sim/episode.hpp"
 #include "sim/physics/collision.hpp"
 #include "sim/scenarios/test_set.hpp"
 
@@ -27,7 +30,7 @@ TEST(Scenario, EveryRegisteredIdGivesValidStarts) {
                          "close-to-wall-3", "close-to-wall-4", "centre", "test-set"})
     EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
   for (const auto& id : ids) {
-    if (id == "fixed" || id == "mixed") continue;  // need parameters (tested below)
+    if (id == "fixed" || id == "mixed" || id == "in-turn") continue;  // need parameters (below)
     const scenario_ptr sc = make(id);
     for (std::uint64_t i = 0; i < 50; ++i) {
       const start_state s = sc->start(7, i);
@@ -203,6 +206,90 @@ TEST(Scenario, MixedRefusesBadPartsNamingTheField) {
   EXPECT_EQ(where(c).rfind("scenario.params.parts[1].scenario: ", 0), 0u) << where(c);
   c["params"]["parts"][1] = {{"weight", 1}};
   EXPECT_EQ(where(c).rfind("scenario.params.parts[1].scenario: ", 0), 0u) << where(c);
+}
+
+nlohmann::json walls_in_turn(const nlohmann::json& parts) {
+  return {{"id", "in-turn"}, {"params", {{"parts", parts}}}};
+}
+
+TEST(Scenario, InTurnGivesEachEpisodeWhollyToOnePartInTurn) {
+  const scenario_ptr turn = make(walls_in_turn({"close-to-wall-1", "close-to-wall-3"}));
+  const scenario_ptr wall1 = make("close-to-wall-1"), wall3 = make("close-to-wall-3");
+  for (std::uint64_t i = 0; i < 40; ++i) {
+    const scenario& part = turn->for_episode(5, i);
+    const scenario& own = i % 2 == 0 ? *wall1 : *wall3;
+    // The episode's part is the registered scenario itself, not a copy that merely looks alike.
+    EXPECT_EQ(typeid(part), typeid(own));
+    const start_state s = turn->start(5, i), expected = own.start(5, i);
+    EXPECT_EQ(s.robot.x_m, expected.robot.x_m) << i;
+    EXPECT_EQ(s.ball.x_m, expected.ball.x_m) << i;
+    EXPECT_EQ(s.ball.y_m, expected.ball.y_m) << i;
+    EXPECT_EQ(at_wall_1(s.ball), i % 2 == 0) << i;
+    // Every respawn of the episode from its part: all balls at the same wall.
+    gnp::rng r = gnp::rng::stream(5, {i, gnp::tag("respawn")});
+    for (int k = 0; k < 10; ++k)
+      EXPECT_EQ(at_wall_1(part.respawn(r, s.robot)), i % 2 == 0);
+  }
+  EXPECT_EQ(turn->distinct_starts(), 0u);
+  // Outside an episode a respawn draws its part: both walls come up.
+  gnp::rng r(9);
+  int at_1 = 0;
+  for (int k = 0; k < 400; ++k)
+    at_1 += at_wall_1(turn->respawn(r, turn->start(5, 0).robot));
+  EXPECT_GT(at_1, 100);
+  EXPECT_LT(at_1, 300);
+}
+
+struct ball_wall_recorder final : step_observer {
+  std::uint64_t respawns = 0;
+  std::uint64_t at_wall_1 = 0;
+  void on_step(const observation&, const command&, const observation& after) override {
+    if (!after.events.ball_respawned) return;
+    ++respawns;
+    at_wall_1 += after.ball_y_m <= 0.05;
+  }
+};
+
+TEST(Scenario, InTurnEpisodesRunOnTheirPartInTheEpisodeRunner) {
+  // The runner asks for the episode's part, so every ball of episode i lies at its part's wall.
+  const scenario_ptr turn = make(walls_in_turn({"close-to-wall-1", "close-to-wall-3"}));
+  episode_options o;
+  o.steps = 900;
+  episode_runner runner(world_def{}, o);
+  const controller_ptr pursuit = controller_registry().create("pursue", "controller");
+  for (std::uint64_t i = 0; i < 4; ++i) {
+    ball_wall_recorder rec;
+    episode_hooks hooks;
+    hooks.observer = &rec;
+    const episode_metrics m = runner.run(*turn, *pursuit, 2, i, hooks);
+    ASSERT_GT(m.balls_reached, 2u) << i;
+    EXPECT_EQ(rec.respawns, m.balls_reached) << i;
+    EXPECT_EQ(rec.at_wall_1, i % 2 == 0 ? rec.respawns : 0u) << i;
+  }
+}
+
+TEST(Scenario, InTurnRefusesBadPartsNamingTheField) {
+  const auto where = [](const nlohmann::json& spec) -> std::string {
+    try {
+      make(spec);
+    } catch (const input_error& e) {
+      return e.where() + ": " + e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(where("in-turn").rfind("scenario.params.parts: ", 0), 0u) << where("in-turn");
+  EXPECT_EQ(where(walls_in_turn(nlohmann::json::array())).rfind("scenario.params.parts: ", 0), 0u);
+  EXPECT_EQ(where(walls_in_turn({"near-wall", "close-to-wall-5"}))
+                .rfind("scenario.params.parts[1].id: ", 0),
+            0u)
+      << where(walls_in_turn({"near-wall", "close-to-wall-5"}));
+  EXPECT_EQ(where(walls_in_turn({"random", walls_in_turn({"random"})}))
+                .rfind("scenario.params.parts[1]: ", 0),
+            0u);
+  EXPECT_EQ(where(walls_in_turn({{{"id", "near-wall"}, {"params", {{"max_distance_m", 0.01}}}}}))
+                .rfind("scenario.params.parts[0].params.max_distance_m: ", 0),
+            0u)
+      << where(walls_in_turn({{{"id", "near-wall"}, {"params", {{"max_distance_m", 0.01}}}}}));
 }
 
 TEST(Scenario, BadParametersNameTheField) {
