@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -91,27 +93,40 @@ TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
             raw_fitness.is_string() ? raw_fitness : raw_fitness.at("id"));
 }
 
-TEST(CompareConfig, TheFlagshipSuiteIsTheFullSuiteRestrictedToItsRows) {
-  // Same inputs, same method-seed folders: the two reports can share them.
+TEST(CompareConfig, EveryShippedSuiteSharesTheFullSuitesBatteryAndRows) {
+  // Same inputs, same method-seed folders: the reports can share them. A row of the full suite
+  // keeps its name's meaning in every other suite; the flagship suite has no row of its own.
   const in_source_tree cd;
   const compare_config full =
       compare_config::from_json(read_json_file("configs/compare.json"), "configs/compare.json");
-  const compare_config part = compare_config::from_json(
-      read_json_file("configs/compare-flagship.json"), "configs/compare-flagship.json");
-  EXPECT_EQ(part.seeds, full.seeds);
-  EXPECT_EQ(part.scoring_problem, full.scoring_problem);
-  EXPECT_EQ(part.scenarios, full.scenarios);
-  EXPECT_EQ(part.traces, full.traces);
-  EXPECT_EQ(part.overrides, full.overrides);
-  EXPECT_EQ(part.reference, "gnp-frl");
-  ASSERT_GE(part.methods.size(), 6U);
-  for (const compare_method& m : part.methods) {
-    const auto it = std::find_if(full.methods.begin(), full.methods.end(),
-                                 [&](const compare_method& f) { return f.name == m.name; });
-    ASSERT_NE(it, full.methods.end()) << m.name;
-    EXPECT_EQ(it->kind, m.kind) << m.name;
-    EXPECT_EQ(it->config, m.config) << m.name;
-    EXPECT_EQ(it->controller, m.controller) << m.name;
+  std::vector<std::string> suites;
+  for (const auto& e : std::filesystem::directory_iterator("configs")) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("compare-", 0) == 0 && e.path().extension() == ".json")
+      suites.push_back("configs/" + name);
+  }
+  std::sort(suites.begin(), suites.end());
+  ASSERT_GE(suites.size(), 2U);
+  for (const std::string& path : suites) {
+    const compare_config part = compare_config::from_json(read_json_file(path), path);
+    EXPECT_EQ(part.seeds, full.seeds) << path;
+    EXPECT_EQ(part.scoring_problem, full.scoring_problem) << path;
+    EXPECT_EQ(part.scenarios, full.scenarios) << path;
+    EXPECT_EQ(part.traces, full.traces) << path;
+    EXPECT_EQ(part.overrides, full.overrides) << path;
+    EXPECT_EQ(part.reference, "gnp-frl") << path;
+    ASSERT_GE(part.methods.size(), 6U) << path;
+    for (const compare_method& m : part.methods) {
+      const auto it = std::find_if(full.methods.begin(), full.methods.end(),
+                                   [&](const compare_method& f) { return f.name == m.name; });
+      if (it == full.methods.end()) {
+        EXPECT_NE(path, "configs/compare-flagship.json") << m.name;
+        continue;
+      }
+      EXPECT_EQ(it->kind, m.kind) << path << " " << m.name;
+      EXPECT_EQ(it->config, m.config) << path << " " << m.name;
+      EXPECT_EQ(it->controller, m.controller) << path << " " << m.name;
+    }
   }
 }
 
