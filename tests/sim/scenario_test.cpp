@@ -184,15 +184,17 @@ TEST(Scenario, MixedDrawsStartsAndRespawnsFromItsPartsByWeight) {
     EXPECT_FALSE(at_wall_1(only_3->start(3, i).ball)) << i;
 }
 
+/// "field: message" of the error building `spec` raises, or "accepted".
+std::string where(const nlohmann::json& spec) {
+  try {
+    make(spec);
+  } catch (const input_error& e) {
+    return e.where() + ": " + e.what();
+  }
+  return "accepted";
+}
+
 TEST(Scenario, MixedRefusesBadPartsNamingTheField) {
-  const auto where = [](const nlohmann::json& spec) -> std::string {
-    try {
-      make(spec);
-    } catch (const input_error& e) {
-      return e.where() + ": " + e.what();
-    }
-    return "accepted";
-  };
   EXPECT_EQ(where("mixed").rfind("scenario.params.parts: ", 0), 0u) << where("mixed");
   EXPECT_EQ(where({{"id", "mixed"}, {"params", {{"parts", nlohmann::json::array()}}}})
                 .rfind("scenario.params.parts: ", 0),
@@ -269,14 +271,6 @@ TEST(Scenario, InTurnEpisodesRunOnTheirPartInTheEpisodeRunner) {
 }
 
 TEST(Scenario, InTurnRefusesBadPartsNamingTheField) {
-  const auto where = [](const nlohmann::json& spec) -> std::string {
-    try {
-      make(spec);
-    } catch (const input_error& e) {
-      return e.where() + ": " + e.what();
-    }
-    return "accepted";
-  };
   EXPECT_EQ(where("in-turn").rfind("scenario.params.parts: ", 0), 0u) << where("in-turn");
   EXPECT_EQ(where(walls_in_turn(nlohmann::json::array())).rfind("scenario.params.parts: ", 0), 0u);
   EXPECT_EQ(where(walls_in_turn({"near-wall", "close-to-wall-5"}))
