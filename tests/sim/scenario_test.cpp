@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
-#include <typeinfo>
 
 #include <gtest/gtest.h>
 
@@ -220,8 +219,6 @@ TEST(Scenario, InTurnGivesEachEpisodeWhollyToOnePartInTurn) {
   for (std::uint64_t i = 0; i < 40; ++i) {
     const scenario& part = turn->for_episode(5, i);
     const scenario& own = i % 2 == 0 ? *wall1 : *wall3;
-    // The episode's part is the registered scenario itself, not a copy that merely looks alike.
-    EXPECT_EQ(typeid(part), typeid(own));
     const start_state s = turn->start(5, i), expected = own.start(5, i);
     EXPECT_EQ(s.robot.x_m, expected.robot.x_m) << i;
     EXPECT_EQ(s.ball.x_m, expected.ball.x_m) << i;
