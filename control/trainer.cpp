@@ -5,6 +5,7 @@
 
 #include "control/model.hpp"
 #include "control/reward.hpp"
+#include "core/document_seal.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "core/parallel.hpp"
@@ -311,6 +312,8 @@ train_result train(const train_config& config, std::uint64_t seed) {
   best.model["training"]["seed"] = seed;
   best.model["training"]["selection"] = {
       {"candidates", scores}, {"chosen", chosen}, {"chosen_seed", best.chosen_seed}};
+  // The candidate's model was sealed as its own single run; the edits above change its content.
+  seal_document(best.model);
   return best;
 }
 

@@ -211,6 +211,8 @@ TEST(Trainer, SelectionKeepsTheCandidateWithTheBestValidationReturn) {
   EXPECT_EQ(sel.at("chosen"), best);
   EXPECT_EQ(r.seed, 5u);
   EXPECT_EQ(r.chosen_seed, sel["candidates"][best]["seed"].get<std::uint64_t>());
+  // The selection's record is part of the model, so `gnp train --out` writes a file that loads.
+  EXPECT_NO_THROW(check_document_seal(r.model, "model"));
   // The candidates really differ, and the kept one is exactly that seed's single run.
   EXPECT_NE(sel["candidates"][0]["validation_return"], sel["candidates"][1]["validation_return"]);
   j.erase("selection");
