@@ -95,7 +95,8 @@ TEST(CompareConfig, TheShippedConfigParsesWithTheFlagshipsProblem) {
 
 TEST(CompareConfig, EveryShippedSuiteSharesTheFullSuitesBatteryAndRows) {
   // Same inputs, same method-seed folders: the reports can share them. A row of the full suite
-  // keeps its name's meaning in every other suite; the flagship suite has no row of its own.
+  // keeps its name's meaning in every other suite; the flagship suite has no row of its own. A
+  // held-out suite (compare-held-out-*) tests the same rows on scenarios none of the battery's.
   const in_source_tree cd;
   const compare_config full =
       compare_config::from_json(read_json_file("configs/compare.json"), "configs/compare.json");
@@ -109,13 +110,20 @@ TEST(CompareConfig, EveryShippedSuiteSharesTheFullSuitesBatteryAndRows) {
   ASSERT_GE(suites.size(), 2U);
   for (const std::string& path : suites) {
     const compare_config part = compare_config::from_json(read_json_file(path), path);
+    const bool held_out = path.rfind("configs/compare-held-out-", 0) == 0;
     EXPECT_EQ(part.seeds, full.seeds) << path;
     EXPECT_EQ(part.scoring_problem, full.scoring_problem) << path;
-    EXPECT_EQ(part.scenarios, full.scenarios) << path;
-    EXPECT_EQ(part.traces, full.traces) << path;
+    if (held_out) {
+      for (const auto& s : part.scenarios)
+        EXPECT_EQ(std::find(full.scenarios.begin(), full.scenarios.end(), s), full.scenarios.end())
+            << path << " " << s.dump();
+    } else {
+      EXPECT_EQ(part.scenarios, full.scenarios) << path;
+      EXPECT_EQ(part.traces, full.traces) << path;
+    }
     EXPECT_EQ(part.overrides, full.overrides) << path;
     EXPECT_EQ(part.reference, "gnp-frl") << path;
-    ASSERT_GE(part.methods.size(), 6U) << path;
+    ASSERT_GE(part.methods.size(), held_out ? 4U : 6U) << path;
     for (const compare_method& m : part.methods) {
       const auto it = std::find_if(full.methods.begin(), full.methods.end(),
                                    [&](const compare_method& f) { return f.name == m.name; });
